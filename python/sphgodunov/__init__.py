@@ -1,0 +1,56 @@
+"""SPH-GODUNOV: Godunov SPH with physical shear viscosity for LAMMPS.
+
+Importing this package makes the LAMMPS Python module of the `lammps` wheel usable in
+this process: it loads MPICH's libmpi.so.12 (which the wheel's liblammps needs) and puts
+the plugin's folder on LAMMPS_PLUGIN_PATH, so that every `lammps.lammps()` created
+afterwards has the SPH-GODUNOV styles.
+"""
+
+import ctypes
+import os
+from importlib import metadata
+
+__all__ = ["plugin_dir", "plugin_file", "lammps", "STYLES"]
+
+STYLES = {
+    "pair": ["sph/viscous/double-sum"],
+    "fix": ["sph/godunov", "sph/godunov/integrate", "sph/godunov/block"],
+}
+
+
+def plugin_dir():
+    """Folder that holds sphgodunovplugin.so (the `lammps.plugins` entry point)."""
+    return os.path.dirname(os.path.abspath(__file__))
+
+
+def plugin_file():
+    return os.path.join(plugin_dir(), "sphgodunovplugin.so")
+
+
+def _load_mpi():
+    """Load the MPICH library of the `mpich` wheel globally, once."""
+    try:
+        files = metadata.files("mpich") or []
+    except metadata.PackageNotFoundError:
+        return
+    for f in files:
+        if str(f).endswith("libmpi.so.12"):
+            ctypes.CDLL(str(f.locate()), mode=ctypes.RTLD_GLOBAL)
+            return
+
+
+def _add_plugin_path():
+    paths = [p for p in os.environ.get("LAMMPS_PLUGIN_PATH", "").split(":") if p]
+    if plugin_dir() not in paths:
+        os.environ["LAMMPS_PLUGIN_PATH"] = ":".join([plugin_dir()] + paths)
+
+
+_load_mpi()
+_add_plugin_path()
+
+
+def lammps(*args, **kwargs):
+    """A `lammps.lammps` instance with the plugin loaded (arguments as for lammps.lammps)."""
+    from lammps import lammps as _lammps
+
+    return _lammps(*args, **kwargs)

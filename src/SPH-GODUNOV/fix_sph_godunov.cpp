@@ -1,0 +1,469 @@
+// SPH-GODUNOV: fix sph/godunov, the hub that owns the SPH state and the order of the passes.
+
+#include "fix_sph_godunov.h"
+
+#include "atom.h"
+#include "citeme.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using SPHGodunov::KernelKind;
+
+static const char cite_sph_godunov[] =
+    "SPH-GODUNOV package: doi:10.1016/j.jcp.2002.06.001 (Inutsuka 2002), arXiv:1510.00423\n\n"
+    "@Article{Inutsuka02,\n"
+    " author = {S. Inutsuka},\n"
+    " title = {Reformulation of Smoothed Particle Hydrodynamics with {R}iemann Solver},\n"
+    " journal = {J.~Comp.~Phys.}, year = 2002, volume = 179, pages = {238--267}\n}\n\n"
+    "@Article{ChaWood16,\n"
+    " author = {S.-H. Cha and M. A. Wood},\n"
+    " title = {{G}odunov{SPH} with shear viscosity: implementation and tests},\n"
+    " journal = {Mon.~Not.~R.~Astron.~Soc.}, year = 2016, volume = 458, pages = {1233--1244}\n}\n\n";
+
+static constexpr int GRADIENT_COMPONENTS = 9;
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), kernel_(KernelKind::Gaussian), cutoff_(0.0), eta_(1.0),
+    mutual_factor_(std::sqrt(2.0)), htol_(1.0e-6), hiter_max_(50), frozen_groupbit_(0),
+    state_fix_id_(nullptr), index_rho_(-1), index_u_(-1), index_h_(-1), energy_rate_(nullptr),
+    velocity_gradient_(nullptr), gradient_requested_(false),
+    gradient_form_(GradientForm::Symmetric), nmax_(0), nmax_gradient_(0),
+    comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr),
+    viscous_scale_local_(0.0), signal_scale_local_(0.0), last_iterations_(0)
+{
+  if (lmp->citeme) lmp->citeme->add(cite_sph_godunov);
+  if (igroup != 0) error->all(FLERR, "Fix sph/godunov must use group all, not {}", arg[1]);
+
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/godunov " + key, error);
+    const char *value = arg[iarg + 1];
+    if (key == "cutoff") {
+      cutoff_ = utils::numeric(FLERR, value, false, lmp);
+      if (cutoff_ <= 0.0) error->all(FLERR, "Fix sph/godunov cutoff must be > 0, not {}", value);
+    } else if (key == "eta") {
+      eta_ = utils::numeric(FLERR, value, false, lmp);
+      if (eta_ <= 0.0) error->all(FLERR, "Fix sph/godunov eta must be > 0, not {}", value);
+    } else if (key == "kernel") {
+      if (strcmp(value, "gaussian") == 0)
+        kernel_ = KernelKind::Gaussian;
+      else if (strcmp(value, "spline") == 0)
+        kernel_ = KernelKind::CubicSpline;
+      else
+        error->all(FLERR, "Fix sph/godunov kernel must be gaussian or spline, not {}", value);
+    } else if (key == "mutual") {
+      mutual_factor_ = utils::logical(FLERR, value, false, lmp) ? std::sqrt(2.0) : 1.0;
+    } else if (key == "htol") {
+      htol_ = utils::numeric(FLERR, value, false, lmp);
+      if (htol_ <= 0.0 || htol_ >= 0.1)
+        error->all(FLERR, "Fix sph/godunov htol must be in (0, 0.1), not {}", value);
+    } else if (key == "hiter") {
+      hiter_max_ = utils::inumeric(FLERR, value, false, lmp);
+      if (hiter_max_ < 1) error->all(FLERR, "Fix sph/godunov hiter must be >= 1, not {}", value);
+    } else {
+      error->all(FLERR, "Unknown fix sph/godunov keyword: {}", key);
+    }
+    iarg += 2;
+  }
+  if (cutoff_ <= 0.0) error->all(FLERR, "Fix sph/godunov requires the cutoff keyword");
+
+  vector_flag = 1;
+  size_vector = 2;
+  global_freq = 1;
+  extvector = 0;
+  peratom_flag = 1;
+  size_peratom_cols = 0;
+  peratom_freq = 1;
+  comm_forward = GRADIENT_COMPONENTS;
+  dynamic_group_allow = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHGodunov::~FixSPHGodunov()
+{
+  // the fix property/atom with the state stays defined: its per-atom data outlive this fix
+  delete[] state_fix_id_;
+  memory->destroy(energy_rate_);
+  memory->destroy(velocity_gradient_);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHGodunov::setmask()
+{
+  return PRE_FORCE;
+}
+
+/* ----------------------------------------------------------------------
+   the state lives in a fix property/atom, so that `set`, `dump custom`,
+   atom-style variables and restart files see d_rho, d_u and d_h
+------------------------------------------------------------------------- */
+
+void FixSPHGodunov::post_constructor()
+{
+  state_fix_id_ = utils::strdup(std::string(id) + "_STATE");
+  int flag, cols;
+  const int irho = atom->find_custom("rho", flag, cols);
+  const int iu = atom->find_custom("u", flag, cols);
+  const int ih = atom->find_custom("h", flag, cols);
+  if (irho < 0 && iu < 0 && ih < 0) {
+    modify->add_fix(fmt::format("{} all property/atom d_rho d_u d_h ghost yes", state_fix_id_));
+  } else if (irho < 0 || iu < 0 || ih < 0) {
+    error->all(FLERR, "Fix sph/godunov needs all of the per-atom properties d_rho, d_u, d_h "
+                      "or none of them");
+  }
+  update_state();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGodunov::update_state()
+{
+  int flag, cols;
+  index_rho_ = atom->find_custom("rho", flag, cols);
+  index_u_ = atom->find_custom("u", flag, cols);
+  index_h_ = atom->find_custom("h", flag, cols);
+  if (index_rho_ < 0 || index_u_ < 0 || index_h_ < 0)
+    error->all(FLERR, "Fix sph/godunov: per-atom properties d_rho, d_u, d_h are missing");
+}
+
+double *FixSPHGodunov::density() const
+{
+  return atom->dvector[index_rho_];
+}
+
+double *FixSPHGodunov::internal_energy() const
+{
+  return atom->dvector[index_u_];
+}
+
+double *FixSPHGodunov::smoothing_length() const
+{
+  return atom->dvector[index_h_];
+}
+
+double FixSPHGodunov::particle_mass(int i) const
+{
+  return atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHGodunov *FixSPHGodunov::find(LAMMPS *lmp, const char *caller)
+{
+  auto hubs = lmp->modify->get_fix_by_style("^sph/godunov$");
+  if (hubs.empty()) lmp->error->all(FLERR, "{} requires fix sph/godunov", caller);
+  if (hubs.size() > 1) lmp->error->all(FLERR, "{}: more than one fix sph/godunov", caller);
+  return dynamic_cast<FixSPHGodunov *>(hubs.front());
+}
+
+void FixSPHGodunov::request_velocity_gradient(GradientForm form, const char *requester)
+{
+  if (gradient_requested_ && form != gradient_form_)
+    error->all(FLERR, "{}: another style asked fix sph/godunov for the other velocity-gradient form",
+               requester);
+  gradient_requested_ = true;
+  gradient_form_ = form;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGodunov::init()
+{
+  update_state();
+  if (!atom->rmass_flag && !atom->mass_setflag)
+    error->all(FLERR, "Fix sph/godunov requires atom masses");
+  if (!comm->ghost_velocity)
+    error->all(FLERR, "Fix sph/godunov requires ghost velocities: use comm_modify vel yes");
+  if (!force->pair) error->all(FLERR, "Fix sph/godunov requires a pair style of SPH-GODUNOV");
+  if (force->pair->cutforce < cutoff_)
+    error->all(FLERR, "Fix sph/godunov cutoff {} exceeds the pair cutoff {}", cutoff_,
+               force->pair->cutforce);
+  neighbor->add_request(this, NeighConst::REQ_FULL);
+}
+
+void FixSPHGodunov::init_list(int, NeighList *ptr)
+{
+  list_ = ptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGodunov::setup_pre_force(int vflag)
+{
+  pre_force(vflag);
+}
+
+/* ----------------------------------------------------------------------
+   the passes before the pair styles compute, in their order
+------------------------------------------------------------------------- */
+
+void FixSPHGodunov::pre_force(int)
+{
+  grow_work_arrays();
+  const int dim = domain->dimension;
+
+  SPHGodunov::with_kernel(kernel_, dim, [&](auto kernel) { compute_density(kernel); });
+  comm_stage_ = CommStage::DensityAndSmoothing;
+  comm->forward_comm(this, 2);
+
+  if (gradient_requested_) {
+    SPHGodunov::with_kernel(kernel_, dim, [&](auto kernel) { compute_velocity_gradient(kernel); });
+    comm_stage_ = CommStage::VelocityGradient;
+    comm->forward_comm(this, GRADIENT_COMPONENTS);
+  }
+
+  for (int i = 0; i < atom->nlocal; ++i) energy_rate_[i] = 0.0;
+  viscous_scale_local_ = std::numeric_limits<double>::infinity();
+  signal_scale_local_ = std::numeric_limits<double>::infinity();
+}
+
+/* ----------------------------------------------------------------------
+   rho_i = sum_j m_j W(x_i - x_j, h_i) with h_i = eta (m_i/rho_i)^(1/d):
+   fixed-point iteration from the previous h, bisection when it does not settle
+------------------------------------------------------------------------- */
+
+template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel)
+{
+  double **x = atom->x;
+  int *mask = atom->mask;
+  double *rho = density();
+  double *h = smoothing_length();
+  const int dim = domain->dimension;
+  const double inv_dim = 1.0 / dim;
+  const double hmax = cutoff_ / (Kernel::support * mutual_factor_);
+
+  const int inum = list_->inum;
+  int *ilist = list_->ilist;
+  int *numneigh = list_->numneigh;
+  int **firstneigh = list_->firstneigh;
+  last_iterations_ = 0;
+
+  for (int ii = 0; ii < inum; ++ii) {
+    const int i = ilist[ii];
+    const double mi = particle_mass(i);
+
+    if (mask[i] & frozen_groupbit_) {
+      if (rho[i] <= 0.0)
+        error->one(FLERR, "Fix sph/godunov: atom {} keeps its density but has d_rho = {}; "
+                   "set it with the set command", atom->tag[i], rho[i]);
+      if (h[i] <= 0.0) h[i] = eta_ * std::pow(mi / rho[i], inv_dim);
+      if (h[i] > hmax)
+        error->one(FLERR, "Fix sph/godunov: smoothing length {} of atom {} needs a kernel support "
+                   "of {} > cutoff {}; raise the cutoff of fix sph/godunov", h[i], atom->tag[i],
+                   h[i] * Kernel::support * mutual_factor_, cutoff_);
+      continue;
+    }
+
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    auto density_at = [&](double hh) {
+      double sum = mi * kernel.value(0.0, hh);
+      for (int jj = 0; jj < jnum; ++jj) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+        sum += particle_mass(j) * kernel.value(dx * dx + dy * dy + dz * dz, hh);
+      }
+      return sum;
+    };
+    auto target = [&](double rr) { return eta_ * std::pow(mi / rr, inv_dim); };
+
+    double hh = h[i] > 0.0 ? std::min(h[i], hmax) : 0.5 * hmax;
+    double rr = density_at(hh);
+    int iter = 1;
+    bool converged = false;
+    for (; iter < hiter_max_; ++iter) {
+      const double hnew = std::min(target(rr), hmax);
+      if (std::fabs(hnew - hh) <= htol_ * hh) {
+        converged = true;
+        break;
+      }
+      hh = hnew;
+      rr = density_at(hh);
+    }
+
+    if (!converged) {
+      // bisection on f(h) = eta (m/rho(h))^(1/d) - h, which is > 0 for small h
+      double lo = 1.0e-3 * hmax, hi = hmax;
+      if (target(density_at(hi)) > hi)
+        error->one(FLERR, "Fix sph/godunov: smoothing length of atom {} needs a kernel support "
+                   "beyond the cutoff {}; raise the cutoff of fix sph/godunov", atom->tag[i],
+                   cutoff_);
+      for (int k = 0; k < 200 && hi - lo > htol_ * hi; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        if (target(density_at(mid)) > mid)
+          lo = mid;
+        else
+          hi = mid;
+        ++iter;
+      }
+      hh = 0.5 * (lo + hi);
+      rr = density_at(hh);
+    }
+
+    if (hh >= hmax && target(rr) > hmax * (1.0 + htol_))
+      error->one(FLERR, "Fix sph/godunov: smoothing length {} of atom {} needs a kernel support "
+                 "of {} > cutoff {}; raise the cutoff of fix sph/godunov", target(rr), atom->tag[i],
+                 target(rr) * Kernel::support * mutual_factor_, cutoff_);
+    rho[i] = rr;
+    h[i] = hh;
+    last_iterations_ = std::max(last_iterations_, iter);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   G_i^{ab} = sum_j (m_j/rho_j) (v_j^a - v_i^a) dW(x_i - x_j, h_i)/dx_i^b   eq. (15)
+   or without the - v_i^a term                                           eq. (16)
+------------------------------------------------------------------------- */
+
+template <class Kernel> void FixSPHGodunov::compute_velocity_gradient(const Kernel &kernel)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  const double *rho = density();
+  const double *h = smoothing_length();
+  const double symmetric = gradient_form_ == GradientForm::Symmetric ? 1.0 : 0.0;
+
+  const int inum = list_->inum;
+  int *ilist = list_->ilist;
+  int *numneigh = list_->numneigh;
+  int **firstneigh = list_->firstneigh;
+
+  for (int ii = 0; ii < inum; ++ii) {
+    const int i = ilist[ii];
+    double g[GRADIENT_COMPONENTS] = {0.0};
+    const double vi[3] = {symmetric * v[i][0], symmetric * v[i][1], symmetric * v[i][2]};
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+      const double f = kernel.gradient_factor(rsq, h[i]);
+      if (f == 0.0) continue;
+      const double weight = particle_mass(j) / rho[j] * f;
+      for (int a = 0; a < 3; ++a) {
+        const double dv = weight * (v[j][a] - vi[a]);
+        for (int b = 0; b < 3; ++b) g[3 * a + b] += dv * del[b];
+      }
+    }
+    for (int c = 0; c < GRADIENT_COMPONENTS; ++c) velocity_gradient_[i][c] = g[c];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGodunov::grow_work_arrays()
+{
+  if (atom->nmax > nmax_) {
+    nmax_ = atom->nmax;
+    memory->grow(energy_rate_, nmax_, "sphgodunov:energy_rate");
+    vector_atom = energy_rate_;
+  }
+  // the gradient costs memory only in runs whose pair styles asked for it
+  if (gradient_requested_ && atom->nmax > nmax_gradient_) {
+    nmax_gradient_ = atom->nmax;
+    memory->grow(velocity_gradient_, nmax_gradient_, GRADIENT_COMPONENTS,
+                 "sphgodunov:velocity_gradient");
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGodunov::report_viscous_timescale(double h2_over_nu)
+{
+  viscous_scale_local_ = std::min(viscous_scale_local_, h2_over_nu);
+}
+
+void FixSPHGodunov::report_signal_timescale(double h_over_vsig)
+{
+  signal_scale_local_ = std::min(signal_scale_local_, h_over_vsig);
+}
+
+void FixSPHGodunov::stability_scales(double &viscous, double &signal) const
+{
+  double local[2] = {viscous_scale_local_, signal_scale_local_}, global[2];
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, world);
+  viscous = global[0];
+  signal = global[1];
+}
+
+/* ----------------------------------------------------------------------
+   [1] total internal energy sum m u, [2] most smoothing-length iterations of an atom
+------------------------------------------------------------------------- */
+
+double FixSPHGodunov::compute_vector(int n)
+{
+  if (n == 0) {
+    const double *u = internal_energy();
+    double local = 0.0, total = 0.0;
+    for (int i = 0; i < atom->nlocal; ++i) local += particle_mass(i) * u[i];
+    MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+    return total;
+  }
+  int most = 0;
+  MPI_Allreduce(&last_iterations_, &most, 1, MPI_INT, MPI_MAX, world);
+  return most;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHGodunov::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  int m = 0;
+  if (comm_stage_ == CommStage::DensityAndSmoothing) {
+    const double *rho = density();
+    const double *h = smoothing_length();
+    for (int k = 0; k < n; ++k) {
+      buf[m++] = rho[list[k]];
+      buf[m++] = h[list[k]];
+    }
+  } else {
+    for (int k = 0; k < n; ++k)
+      for (int c = 0; c < GRADIENT_COMPONENTS; ++c) buf[m++] = velocity_gradient_[list[k]][c];
+  }
+  return m;
+}
+
+void FixSPHGodunov::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  const int last = first + n;
+  if (comm_stage_ == CommStage::DensityAndSmoothing) {
+    double *rho = density();
+    double *h = smoothing_length();
+    for (int i = first; i < last; ++i) {
+      rho[i] = buf[m++];
+      h[i] = buf[m++];
+    }
+  } else {
+    for (int i = first; i < last; ++i)
+      for (int c = 0; c < GRADIENT_COMPONENTS; ++c) velocity_gradient_[i][c] = buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSPHGodunov::memory_usage()
+{
+  return ((double) nmax_ + (double) nmax_gradient_ * GRADIENT_COMPONENTS) * sizeof(double);
+}

@@ -1,0 +1,101 @@
+/* -*- c++ -*- -------------------------------------------------------------
+   SPH-GODUNOV: fix sph/godunov, the hub of an SPH run.
+
+   Owns the per-particle SPH state and the order of the passes before the
+   pair styles add their forces (docs/design.md):
+     1. density by summation with an individual smoothing length (every step)
+     2. velocity gradient, when a pair style asked for it
+   each followed by forward communication to the ghost atoms.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(sph/godunov,FixSPHGodunov);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_SPH_GODUNOV_H
+#define LMP_FIX_SPH_GODUNOV_H
+
+#include "fix.h"
+#include "sph_kernel.h"
+
+namespace LAMMPS_NS {
+
+class FixSPHGodunov : public Fix {
+ public:
+  enum class GradientForm { Symmetric, NonSymmetric };    // eqs. (15) and (16)
+
+  FixSPHGodunov(class LAMMPS *, int, char **);
+  ~FixSPHGodunov() override;
+  int setmask() override;
+  void post_constructor() override;
+  void init() override;
+  void init_list(int, class NeighList *) override;
+  void setup_pre_force(int) override;
+  void pre_force(int) override;
+  double compute_vector(int) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  double memory_usage() override;
+
+  // ---- what the other styles of the package use --------------------------------
+  static FixSPHGodunov *find(class LAMMPS *, const char *caller);
+
+  double *density() const;           // rho, owned and ghost atoms
+  double *internal_energy() const;   // u, owned atoms
+  double *smoothing_length() const;  // h, owned and ghost atoms
+  double *energy_rate() const { return energy_rate_; }    // de/dt, owned atoms (total-energy form)
+  double **velocity_gradient() const { return velocity_gradient_; }    // [i][3a+b], owned + ghost
+  double particle_mass(int i) const;
+
+  SPHGodunov::KernelKind kernel() const { return kernel_; }
+  double cutoff() const { return cutoff_; }
+  /// h of the kernel in the mutually smoothed sums: sqrt(2) h (Inutsuka 2002) or h (PySPH)
+  double mutual_smoothing_factor() const { return mutual_factor_; }
+
+  void request_velocity_gradient(GradientForm, const char *requester);
+  /// particles of this group keep the density and smoothing length they were given
+  void freeze_state(int groupbit_frozen) { frozen_groupbit_ |= groupbit_frozen; }
+
+  /// the pair styles report their stability scales while they compute (min h^2/nu, min h/v_sig)
+  void report_viscous_timescale(double h2_over_nu);
+  void report_signal_timescale(double h_over_vsig);
+  /// global minima of the scales reported during the last force evaluation
+  void stability_scales(double &viscous, double &signal) const;
+
+ private:
+  enum class CommStage { DensityAndSmoothing, VelocityGradient };
+
+  SPHGodunov::KernelKind kernel_;
+  double cutoff_;          // neighbour radius all kernel supports must fit into
+  double eta_;             // h = eta (m/rho)^(1/d)
+  double mutual_factor_;
+  double htol_;            // relative tolerance of the smoothing-length iteration
+  int hiter_max_;          // iteration cap
+  int frozen_groupbit_;
+
+  char *state_fix_id_;     // fix property/atom holding d_rho, d_u, d_h
+  int index_rho_, index_u_, index_h_;
+
+  double *energy_rate_;
+  double **velocity_gradient_;
+  bool gradient_requested_;
+  GradientForm gradient_form_;
+  int nmax_, nmax_gradient_;
+  CommStage comm_stage_;
+  class NeighList *list_;
+
+  double viscous_scale_local_, signal_scale_local_;
+  int last_iterations_;
+
+  void grow_work_arrays();
+  void update_state();
+  template <class Kernel> void compute_density(const Kernel &);
+  template <class Kernel> void compute_velocity_gradient(const Kernel &);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,142 @@
+// SPH-GODUNOV: fix sph/godunov/block, a boundary block with a prescribed velocity.
+
+#include "fix_sph_godunov_block.h"
+
+#include "fix_sph_godunov.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "input.h"
+#include "memory.h"
+#include "update.h"
+#include "variable.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHGodunovBlock::FixSPHGodunovBlock(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), frozen_density_(true), work_(nullptr), nmax_(0)
+{
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/godunov/block " + key, error);
+    const std::string value = arg[iarg + 1];
+    if (key == "vx" || key == "vy" || key == "vz") {
+      Component &c = velocity_[key[1] - 'x'];
+      if (utils::strmatch(value, "^v_")) {
+        c.variable = value.substr(2);
+        c.source = Source::EqualVariable;    // decided in init() from the variable's style
+      } else {
+        c.value = utils::numeric(FLERR, value, false, lmp);
+      }
+    } else if (key == "density") {
+      if (value == "fixed")
+        frozen_density_ = true;
+      else if (value == "summation")
+        frozen_density_ = false;
+      else
+        error->all(FLERR, "Fix sph/godunov/block density must be fixed or summation, not {}",
+                   value);
+    } else {
+      error->all(FLERR, "Unknown fix sph/godunov/block keyword: {}", key);
+    }
+    iarg += 2;
+  }
+  if (domain->dimension == 2 &&
+      (velocity_[2].source != Source::Constant || velocity_[2].value != 0.0))
+    error->all(FLERR, "Fix sph/godunov/block: vz must be 0 in a 2d simulation");
+  time_integrate = 1;
+}
+
+FixSPHGodunovBlock::~FixSPHGodunovBlock()
+{
+  memory->destroy(work_);
+}
+
+int FixSPHGodunovBlock::setmask()
+{
+  return INITIAL_INTEGRATE | POST_INTEGRATE | PRE_EXCHANGE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGodunovBlock::init()
+{
+  auto hub = FixSPHGodunov::find(lmp, "Fix sph/godunov/block");
+  if (frozen_density_) hub->freeze_state(groupbit);
+
+  for (auto &c : velocity_) {
+    if (c.variable.empty()) continue;
+    c.index = input->variable->find(c.variable.c_str());
+    if (c.index < 0)
+      error->all(FLERR, "Fix sph/godunov/block: variable {} does not exist", c.variable);
+    if (input->variable->equalstyle(c.index))
+      c.source = Source::EqualVariable;
+    else if (input->variable->atomstyle(c.index))
+      c.source = Source::AtomVariable;
+    else
+      error->all(FLERR, "Fix sph/godunov/block: variable {} is neither equal- nor atom-style",
+                 c.variable);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   velocities at the start of a run, before the ghost atoms are made
+------------------------------------------------------------------------- */
+
+void FixSPHGodunovBlock::setup_pre_exchange()
+{
+  prescribe_velocity();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGodunovBlock::initial_integrate(int)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  int *mask = atom->mask;
+  const double dt = update->dt;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit)
+      for (int a = 0; a < 3; a++) x[i][a] += dt * v[i][a];
+}
+
+/* ----------------------------------------------------------------------
+   the velocity at the new time and position, before the forces need it
+------------------------------------------------------------------------- */
+
+void FixSPHGodunovBlock::post_integrate()
+{
+  prescribe_velocity();
+}
+
+void FixSPHGodunovBlock::prescribe_velocity()
+{
+  const int nlocal = atom->nlocal;
+  if (atom->nmax > nmax_) {
+    nmax_ = atom->nmax;
+    memory->grow(work_, nmax_, "sphgodunov/block:work");
+  }
+  double **v = atom->v;
+  int *mask = atom->mask;
+  for (int a = 0; a < 3; a++) {
+    const Component &c = velocity_[a];
+    if (c.source == Source::AtomVariable) {
+      input->variable->compute_atom(c.index, igroup, work_, 1, 0);
+      for (int i = 0; i < nlocal; i++)
+        if (mask[i] & groupbit) v[i][a] = work_[i];
+    } else {
+      const double value =
+          c.source == Source::EqualVariable ? input->variable->compute_equal(c.index) : c.value;
+      for (int i = 0; i < nlocal; i++)
+        if (mask[i] & groupbit) v[i][a] = value;
+    }
+  }
+}

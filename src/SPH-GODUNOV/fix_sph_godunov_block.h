@@ -1,0 +1,50 @@
+/* -*- c++ -*- -------------------------------------------------------------
+   SPH-GODUNOV: fix sph/godunov/block, a moving boundary block: particles
+   whose velocity is prescribed every step (constants or equal-/atom-style
+   variables of time and position), moved with it, never integrated as
+   fluid, and still part of every SPH sum (no-slip walls, Cha & Wood Sec. 4.1).
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(sph/godunov/block,FixSPHGodunovBlock);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_SPH_GODUNOV_BLOCK_H
+#define LMP_FIX_SPH_GODUNOV_BLOCK_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixSPHGodunovBlock : public Fix {
+ public:
+  FixSPHGodunovBlock(class LAMMPS *, int, char **);
+  ~FixSPHGodunovBlock() override;
+  int setmask() override;
+  void init() override;
+  void setup_pre_exchange() override;
+  void initial_integrate(int) override;
+  void post_integrate() override;
+
+ private:
+  enum class Source { Constant, EqualVariable, AtomVariable };
+  struct Component {
+    Source source = Source::Constant;
+    double value = 0.0;
+    std::string variable;
+    int index = -1;
+  };
+  Component velocity_[3];
+  bool frozen_density_;
+  double *work_;
+  int nmax_;
+
+  void prescribe_velocity();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,147 @@
+// SPH-GODUNOV: fix sph/godunov/integrate (method-notes section 2, "The GSPH step").
+
+#include "fix_sph_godunov_integrate.h"
+
+#include "fix_sph_godunov.h"
+
+#include "atom.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "modify.h"
+#include "output.h"
+#include "pair.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+static constexpr double NO_LIMIT = std::numeric_limits<double>::infinity();
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHGodunovIntegrate::FixSPHGodunovIntegrate(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), hub_(nullptr), cvisc_(0.125), ccfl_(0.3), dtmax_(NO_LIMIT), adapt_(true),
+    dt_viscous_(NO_LIMIT), dt_signal_(NO_LIMIT)
+{
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/godunov/integrate " + key, error);
+    const char *value = arg[iarg + 1];
+    if (key == "cvisc" || key == "ccfl" || key == "dtmax") {
+      const double number = utils::numeric(FLERR, value, false, lmp);
+      if (number <= 0.0)
+        error->all(FLERR, "Fix sph/godunov/integrate {} must be > 0, not {}", key, value);
+      (key == "cvisc" ? cvisc_ : key == "ccfl" ? ccfl_ : dtmax_) = number;
+    } else if (key == "adapt") {
+      adapt_ = utils::logical(FLERR, value, false, lmp);
+    } else {
+      error->all(FLERR, "Unknown fix sph/godunov/integrate keyword: {}", key);
+    }
+    iarg += 2;
+  }
+  time_integrate = 1;
+  vector_flag = 1;
+  size_vector = 3;
+  global_freq = 1;
+  extvector = 0;
+}
+
+int FixSPHGodunovIntegrate::setmask()
+{
+  return INITIAL_INTEGRATE | END_OF_STEP;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGodunovIntegrate::init()
+{
+  hub_ = FixSPHGodunov::find(lmp, "Fix sph/godunov/integrate");
+  int overlap = 0;
+  for (auto other : modify->get_fix_by_style("^sph/godunov/block$"))
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((atom->mask[i] & groupbit) && (atom->mask[i] & other->groupbit)) overlap = 1;
+  int any = 0;
+  MPI_Allreduce(&overlap, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any)
+    error->all(FLERR, "Fix sph/godunov/integrate: group {} shares atoms with a fix "
+                      "sph/godunov/block; block atoms must not be integrated as fluid",
+               group->names[igroup]);
+}
+
+void FixSPHGodunovIntegrate::setup(int)
+{
+  set_timestep();
+}
+
+/* ----------------------------------------------------------------------
+   with a and de/dt at x^n: xdot* = v + dt/2 a; x += dt xdot*; v += dt a;
+   u += dt (de/dt - xdot* . a), which conserves the total energy exactly
+------------------------------------------------------------------------- */
+
+void FixSPHGodunovIntegrate::initial_integrate(int)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  int *mask = atom->mask;
+  double *u = hub_->internal_energy();
+  const double *dedt = hub_->energy_rate();
+  const double dt = update->dt;
+
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double inv_mass = 1.0 / hub_->particle_mass(i);
+    double xdot_dot_a = 0.0;
+    for (int a = 0; a < 3; a++) {
+      const double accel = f[i][a] * inv_mass;
+      const double xdot = v[i][a] + 0.5 * dt * accel;
+      x[i][a] += dt * xdot;
+      v[i][a] += dt * accel;
+      xdot_dot_a += xdot * accel;
+    }
+    u[i] += dt * (dedt[i] - xdot_dot_a);
+  }
+}
+
+void FixSPHGodunovIntegrate::end_of_step()
+{
+  set_timestep();
+}
+
+/* ----------------------------------------------------------------------
+   dt = min(cvisc min h^2/nu, ccfl min h/v_sig, dtmax) for the next step
+------------------------------------------------------------------------- */
+
+void FixSPHGodunovIntegrate::set_timestep()
+{
+  double viscous, signal;
+  hub_->stability_scales(viscous, signal);
+  dt_viscous_ = cvisc_ * viscous;
+  dt_signal_ = ccfl_ * signal;
+  if (!adapt_) return;
+  const double dt = std::min(std::min(dt_viscous_, dt_signal_), dtmax_);
+  if (!std::isfinite(dt) || dt == update->dt) return;
+
+  update->update_time();
+  update->dt = dt;
+  update->dt_default = 0;
+  if (force->pair) force->pair->reset_dt();
+  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
+  output->reset_dt();
+}
+
+/* ----------------------------------------------------------------------
+   [1] dt, [2] viscous limit, [3] signal (CFL) limit; a limit with no source is 0
+------------------------------------------------------------------------- */
+
+double FixSPHGodunovIntegrate::compute_vector(int n)
+{
+  const double value = n == 0 ? update->dt : (n == 1 ? dt_viscous_ : dt_signal_);
+  return std::isfinite(value) ? value : 0.0;
+}

@@ -1,0 +1,400 @@
+// SPH-GODUNOV: pair_style sph/viscous/double-sum (Cha & Wood, Sec. 3; method-notes section 3).
+
+#include "pair_sph_viscous_double_sum.h"
+
+#include "fix_sph_godunov.h"
+#include "sph_kernel.h"
+#include "sph_viscous_stress.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "input.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "variable.h"
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+using namespace LAMMPS_NS;
+using SPHGodunov::VolumeInterpolation;
+
+using RowMatrix3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+static constexpr int STRESS_COMPONENTS = 9;
+
+/* ---------------------------------------------------------------------- */
+
+PairSPHViscousDoubleSum::PairSPHViscousDoubleSum(LAMMPS *lmp) :
+    Pair(lmp), hub_(nullptr), gradient_form_(0), volume_(VolumeInterpolation::Linear),
+    dynamic_(DynamicViscosity::Local), trace_3d_(1), nu_variable_index_(-1), nu_type_(nullptr),
+    nu_(nullptr), eta_(nullptr), sigma_(nullptr), nmax_(0),
+    comm_stage_(CommStage::KinematicViscosity)
+{
+  single_enable = 0;
+  restartinfo = 1;
+  no_virial_fdotr_compute = 1;
+  comm_forward = 1;
+}
+
+PairSPHViscousDoubleSum::~PairSPHViscousDoubleSum()
+{
+  memory->destroy(nu_);
+  memory->destroy(eta_);
+  memory->destroy(sigma_);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(nu_type_);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHViscousDoubleSum::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) setflag[i][j] = 0;
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  memory->create(nu_type_, n + 1, "pair:nu_type");
+  for (int i = 0; i <= n; i++) nu_type_[i] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   pair_style sph/viscous/double-sum keyword value ...
+------------------------------------------------------------------------- */
+
+void PairSPHViscousDoubleSum::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg)
+      utils::missing_cmd_args(FLERR, "pair_style sph/viscous/double-sum " + key, error);
+    const std::string value = arg[iarg + 1];
+    if (key == "gradient") {
+      if (value == "symmetric")
+        gradient_form_ = static_cast<int>(FixSPHGodunov::GradientForm::Symmetric);
+      else if (value == "nonsymmetric")
+        gradient_form_ = static_cast<int>(FixSPHGodunov::GradientForm::NonSymmetric);
+      else
+        error->all(FLERR, "Pair style sph/viscous/double-sum gradient must be symmetric or "
+                          "nonsymmetric, not {}", value);
+    } else if (key == "volume") {
+      if (value == "linear")
+        volume_ = VolumeInterpolation::Linear;
+      else if (value == "point")
+        volume_ = VolumeInterpolation::Point;
+      else
+        error->all(FLERR, "Pair style sph/viscous/double-sum volume must be linear or point, "
+                          "not {}", value);
+    } else if (key == "viscosity") {
+      if (value == "local")
+        dynamic_ = DynamicViscosity::Local;
+      else if (value == "smoothed")
+        dynamic_ = DynamicViscosity::Smoothed;
+      else
+        error->all(FLERR, "Pair style sph/viscous/double-sum viscosity must be local or smoothed, "
+                          "not {}", value);
+    } else if (key == "trace") {
+      if (value == "3d")
+        trace_3d_ = 1;
+      else if (value == "dim")
+        trace_3d_ = 0;
+      else
+        error->all(FLERR, "Pair style sph/viscous/double-sum trace must be 3d or dim, not {}",
+                   value);
+    } else if (key == "nu") {
+      if (!utils::strmatch(value, "^v_"))
+        error->all(FLERR, "Pair style sph/viscous/double-sum nu takes an atom-style variable "
+                          "v_name, not {}", value);
+      nu_variable_ = value.substr(2);
+    } else {
+      error->all(FLERR, "Unknown pair style sph/viscous/double-sum keyword: {}", key);
+    }
+    iarg += 2;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I I nu : the kinematic viscosity of atom type(s) I
+------------------------------------------------------------------------- */
+
+void PairSPHViscousDoubleSum::coeff(int narg, char **arg)
+{
+  if (narg != 3)
+    error->all(FLERR, "Pair coeff for sph/viscous/double-sum takes I J nu, got {} arguments",
+               narg);
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  if (ilo != jlo || ihi != jhi)
+    error->all(FLERR, "Pair coeff for sph/viscous/double-sum: the viscosity belongs to an atom "
+                      "type, so I and J must name the same types, not {} {}", arg[0], arg[1]);
+  const double nu = utils::numeric(FLERR, arg[2], false, lmp);
+  if (nu < 0.0)
+    error->all(FLERR, "Pair coeff for sph/viscous/double-sum: kinematic viscosity must be >= 0, "
+                      "not {}", arg[2]);
+  for (int i = ilo; i <= ihi; i++) {
+    nu_type_[i] = nu;
+    for (int j = i; j <= ihi; j++) setflag[i][j] = 1;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHViscousDoubleSum::init_style()
+{
+  hub_ = FixSPHGodunov::find(lmp, "Pair style sph/viscous/double-sum");
+  hub_->request_velocity_gradient(static_cast<FixSPHGodunov::GradientForm>(gradient_form_),
+                                  "Pair style sph/viscous/double-sum");
+  if (!nu_variable_.empty()) {
+    nu_variable_index_ = input->variable->find(nu_variable_.c_str());
+    if (nu_variable_index_ < 0)
+      error->all(FLERR, "Pair style sph/viscous/double-sum: variable {} for nu does not exist",
+                 nu_variable_);
+    if (!input->variable->atomstyle(nu_variable_index_))
+      error->all(FLERR, "Pair style sph/viscous/double-sum: variable {} for nu is not atom-style",
+                 nu_variable_);
+  }
+  neighbor->add_request(this, NeighConst::REQ_FULL);
+}
+
+double PairSPHViscousDoubleSum::init_one(int, int)
+{
+  return hub_->cutoff();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHViscousDoubleSum::grow_arrays()
+{
+  if (atom->nmax <= nmax_) return;
+  nmax_ = atom->nmax;
+  memory->grow(nu_, nmax_, "pair:nu");
+  memory->grow(eta_, nmax_, "pair:eta");
+  memory->grow(sigma_, nmax_, STRESS_COMPONENTS, "pair:sigma");
+}
+
+/* ----------------------------------------------------------------------
+   nu and eta of every owned and ghost atom
+------------------------------------------------------------------------- */
+
+void PairSPHViscousDoubleSum::update_viscosities()
+{
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int *type = atom->type;
+
+  if (nu_variable_index_ >= 0) {
+    input->variable->compute_atom(nu_variable_index_, 0, nu_, 1, 0);
+    for (int i = 0; i < nlocal; i++)
+      if (!(nu_[i] >= 0.0))
+        error->one(FLERR, "Pair style sph/viscous/double-sum: variable {} gives atom {} the "
+                   "kinematic viscosity {}; it must be >= 0", nu_variable_, atom->tag[i], nu_[i]);
+    comm_stage_ = CommStage::KinematicViscosity;
+    comm->forward_comm(this, 1);
+  } else {
+    for (int i = 0; i < nall; i++) nu_[i] = nu_type_[type[i]];
+  }
+
+  if (dynamic_ == DynamicViscosity::Smoothed) {
+    SPHGodunov::with_kernel(hub_->kernel(), domain->dimension,
+                            [&](auto kernel) { smooth_dynamic_viscosity(kernel); });
+    comm_stage_ = CommStage::DynamicViscosity;
+    comm->forward_comm(this, 1);
+  } else {
+    const double *rho = hub_->density();
+    for (int i = 0; i < nall; i++) eta_[i] = rho[i] * nu_[i];
+  }
+
+  double scale = std::numeric_limits<double>::infinity();
+  const double *h = hub_->smoothing_length();
+  for (int i = 0; i < nlocal; i++)
+    if (nu_[i] > 0.0) scale = std::min(scale, h[i] * h[i] / nu_[i]);
+  hub_->report_viscous_timescale(scale);
+}
+
+/* ----------------------------------------------------------------------
+   eta_i = sum_j m_j nu_j W(x_i - x_j, sqrt(2) h_ij), h_ij = (h_i + h_j)/2   eq. (34)
+------------------------------------------------------------------------- */
+
+template <class Kernel> void PairSPHViscousDoubleSum::smooth_dynamic_viscosity(const Kernel &kernel)
+{
+  double **x = atom->x;
+  const double *h = hub_->smoothing_length();
+  const double s = hub_->mutual_smoothing_factor();
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    double sum = hub_->particle_mass(i) * nu_[i] * kernel.value(0.0, s * h[i]);
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      sum += hub_->particle_mass(j) * nu_[j] *
+          kernel.value(dx * dx + dy * dy + dz * dz, s * 0.5 * (h[i] + h[j]));
+    }
+    eta_[i] = sum;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHViscousDoubleSum::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  grow_arrays();
+  update_viscosities();
+
+  // sigma from the hub's velocity gradient, ghosts included                eq. (10)
+  const int nall = atom->nlocal + atom->nghost;
+  const int dim = domain->dimension;
+  const double trace_fac = SPHGodunov::trace_factor(trace_3d_, dim);
+  double **grad = hub_->velocity_gradient();
+  for (int i = 0; i < nall; i++) {
+    Eigen::Map<RowMatrix3> sigma_i(sigma_[i]);
+    sigma_i = SPHGodunov::shear_stress(Eigen::Map<const RowMatrix3>(grad[i]), trace_fac, dim);
+  }
+
+  SPHGodunov::with_kernel(hub_->kernel(), dim, [&](auto kernel) { add_viscous_forces(kernel); });
+}
+
+/* ----------------------------------------------------------------------
+   a_i = sum_j m_j [ eta_i V2_ij(h_i) sigma_i . grad_i W(sqrt2 h_i)
+                   + eta_j V2_ij(h_j) sigma_j . grad_i W(sqrt2 h_j) ]        eqs. (17)-(18)
+   with the sign of the convention of eq. (6) (method-notes section 3), and
+   de_i/dt = the same sum with v*_ij . sigma, v*_ij = (v_i + v_j)/2; the
+   integrator subtracts xdot*_i . a_i to obtain du/dt (method-notes section 3).
+------------------------------------------------------------------------- */
+
+template <class Kernel> void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &kernel)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const double *rho = hub_->density();
+  const double *h = hub_->smoothing_length();
+  double *dedt = hub_->energy_rate();
+  const double s = hub_->mutual_smoothing_factor();
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const Eigen::Map<const RowMatrix3> sigma_i(sigma_[i]);
+    const Eigen::Vector3d xi(x[i][0], x[i][1], x[i][2]);
+    const Eigen::Vector3d vi(v[i][0], v[i][1], v[i][2]);
+    const double hi = s * h[i];
+    Eigen::Vector3d accel = Eigen::Vector3d::Zero();
+    double energy_rate = 0.0;
+
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const Eigen::Vector3d del = xi - Eigen::Vector3d(x[j][0], x[j][1], x[j][2]);
+      const double rsq = del.squaredNorm();
+      const double fi = kernel.gradient_factor(rsq, hi);
+      const double fj = kernel.gradient_factor(rsq, s * h[j]);
+      if (fi == 0.0 && fj == 0.0) continue;
+
+      const auto vol = SPHGodunov::pair_volumes(volume_, rho[i], rho[j], std::sqrt(rsq), h[i], h[j]);
+      const double mj = hub_->particle_mass(j);
+      const Eigen::Map<const RowMatrix3> sigma_j(sigma_[j]);
+      const Eigen::Vector3d term = (mj * eta_[i] * vol.at_hi * fi) * (sigma_i * del) +
+          (mj * eta_[j] * vol.at_hj * fj) * (sigma_j * del);
+      accel += term;
+      energy_rate += 0.5 * (vi + Eigen::Vector3d(v[j][0], v[j][1], v[j][2])).dot(term);
+    }
+
+    const double mi = hub_->particle_mass(i);
+    f[i][0] += mi * accel[0];
+    f[i][1] += mi * accel[1];
+    f[i][2] += mi * accel[2];
+    dedt[i] += energy_rate;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairSPHViscousDoubleSum::pack_forward_comm(int n, int *list_send, double *buf, int, int *)
+{
+  const double *src = comm_stage_ == CommStage::KinematicViscosity ? nu_ : eta_;
+  for (int k = 0; k < n; k++) buf[k] = src[list_send[k]];
+  return n;
+}
+
+void PairSPHViscousDoubleSum::unpack_forward_comm(int n, int first, double *buf)
+{
+  double *dst = comm_stage_ == CommStage::KinematicViscosity ? nu_ : eta_;
+  for (int k = 0; k < n; k++) dst[first + k] = buf[k];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHViscousDoubleSum::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++) {
+    fwrite(&setflag[i][i], sizeof(int), 1, fp);
+    if (setflag[i][i]) fwrite(&nu_type_[i], sizeof(double), 1, fp);
+  }
+}
+
+void PairSPHViscousDoubleSum::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++) {
+    if (me == 0) utils::sfread(FLERR, &setflag[i][i], sizeof(int), 1, fp, nullptr, error);
+    MPI_Bcast(&setflag[i][i], 1, MPI_INT, 0, world);
+    if (setflag[i][i]) {
+      if (me == 0) utils::sfread(FLERR, &nu_type_[i], sizeof(double), 1, fp, nullptr, error);
+      MPI_Bcast(&nu_type_[i], 1, MPI_DOUBLE, 0, world);
+      for (int j = i + 1; j <= atom->ntypes; j++) setflag[i][j] = 1;
+    }
+  }
+}
+
+void PairSPHViscousDoubleSum::write_restart_settings(FILE *fp)
+{
+  int settings[4] = {gradient_form_, static_cast<int>(volume_), static_cast<int>(dynamic_),
+                     trace_3d_};
+  fwrite(settings, sizeof(int), 4, fp);
+  int len = nu_variable_.size();
+  fwrite(&len, sizeof(int), 1, fp);
+  if (len) fwrite(nu_variable_.data(), sizeof(char), len, fp);
+}
+
+void PairSPHViscousDoubleSum::read_restart_settings(FILE *fp)
+{
+  int settings[4], len = 0;
+  if (comm->me == 0) {
+    utils::sfread(FLERR, settings, sizeof(int), 4, fp, nullptr, error);
+    utils::sfread(FLERR, &len, sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(settings, 4, MPI_INT, 0, world);
+  MPI_Bcast(&len, 1, MPI_INT, 0, world);
+  std::string name(len, ' ');
+  if (comm->me == 0 && len) utils::sfread(FLERR, &name[0], sizeof(char), len, fp, nullptr, error);
+  MPI_Bcast(&name[0], len, MPI_CHAR, 0, world);
+  gradient_form_ = settings[0];
+  volume_ = static_cast<VolumeInterpolation>(settings[1]);
+  dynamic_ = static_cast<DynamicViscosity>(settings[2]);
+  trace_3d_ = settings[3];
+  nu_variable_ = name;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSPHViscousDoubleSum::memory_usage()
+{
+  return (double) nmax_ * (2 + STRESS_COMPONENTS) * sizeof(double);
+}

@@ -1,0 +1,109 @@
+/* -*- c++ -*- -------------------------------------------------------------
+   SPH-GODUNOV: smoothing kernels. Dependency free.
+
+   Every kernel is a struct templated on the dimension with
+     support          kernel radius in units of h
+     value(rsq, h)    W(r, h)
+     gradient_factor  F(r, h) = (1/r) dW/dr, so grad_i W(x_i - x_j, h) = F (x_i - x_j)
+------------------------------------------------------------------------- */
+
+#ifndef SPH_GODUNOV_KERNEL_H
+#define SPH_GODUNOV_KERNEL_H
+
+#include <cmath>
+
+namespace SPHGodunov {
+
+enum class KernelKind { Gaussian, CubicSpline };
+
+inline double inverse_power(double h, int dim)
+{
+  const double inv = 1.0 / h;
+  return dim == 1 ? inv : (dim == 2 ? inv * inv : inv * inv * inv);
+}
+
+/// Gaussian of Inutsuka (2002) eq. (12): W = (1/(h sqrt(pi)))^d exp(-r^2/h^2), cut at r = 3h
+/// and divided by the mass fraction inside 3h so that it stays normalised.
+template <int DIM> struct GaussianKernel {
+  static constexpr double support = 3.0;
+
+  static double normalisation()
+  {
+    const double r = support;
+    const double inside = DIM == 1 ? std::erf(r)
+        : DIM == 2              ? 1.0 - std::exp(-r * r)
+                                : std::erf(r) - 2.0 * r / std::sqrt(M_PI) * std::exp(-r * r);
+    return std::pow(M_PI, -0.5 * DIM) / inside;
+  }
+
+  static double value(double rsq, double h)
+  {
+    static const double norm = normalisation();
+    const double qsq = rsq / (h * h);
+    if (qsq >= support * support) return 0.0;
+    return norm * inverse_power(h, DIM) * std::exp(-qsq);
+  }
+
+  static double gradient_factor(double rsq, double h)
+  {
+    return -2.0 / (h * h) * value(rsq, h);
+  }
+};
+
+/// Cubic B-spline (M4, Monaghan & Lattanzio 1985) with support 2h.
+template <int DIM> struct CubicSplineKernel {
+  static constexpr double support = 2.0;
+
+  static constexpr double normalisation()
+  {
+    return DIM == 1 ? 2.0 / 3.0 : (DIM == 2 ? 10.0 / (7.0 * M_PI) : 1.0 / M_PI);
+  }
+
+  static double value(double rsq, double h)
+  {
+    const double q = std::sqrt(rsq) / h;
+    const double norm = normalisation() * inverse_power(h, DIM);
+    if (q < 1.0) return norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    if (q < 2.0) return norm * 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
+    return 0.0;
+  }
+
+  static double gradient_factor(double rsq, double h)
+  {
+    const double q = std::sqrt(rsq) / h;
+    const double norm = normalisation() * inverse_power(h, DIM) / (h * h);
+    if (q < 1.0) return norm * (-3.0 + 2.25 * q);
+    if (q < 2.0) return q > 0.0 ? -norm * 0.75 * (2.0 - q) * (2.0 - q) / q : 0.0;
+    return 0.0;
+  }
+};
+
+/// Calls body(kernel) with a default-constructed kernel of the chosen kind and dimension,
+/// so that the pair loops are compiled once per kernel and dimension.
+template <class Body> void with_kernel(KernelKind kind, int dim, Body &&body)
+{
+  if (kind == KernelKind::Gaussian) {
+    if (dim == 2)
+      body(GaussianKernel<2>());
+    else if (dim == 3)
+      body(GaussianKernel<3>());
+    else
+      body(GaussianKernel<1>());
+  } else {
+    if (dim == 2)
+      body(CubicSplineKernel<2>());
+    else if (dim == 3)
+      body(CubicSplineKernel<3>());
+    else
+      body(CubicSplineKernel<1>());
+  }
+}
+
+inline double kernel_support(KernelKind kind)
+{
+  return kind == KernelKind::Gaussian ? GaussianKernel<3>::support : CubicSplineKernel<3>::support;
+}
+
+}    // namespace SPHGodunov
+
+#endif
