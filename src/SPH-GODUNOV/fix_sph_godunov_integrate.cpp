@@ -5,12 +5,14 @@
 #include "fix_sph_godunov.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "force.h"
 #include "group.h"
 #include "modify.h"
 #include "output.h"
 #include "pair.h"
+#include "timer.h"
 #include "update.h"
 
 #include <cmath>
@@ -25,7 +27,7 @@ static constexpr double NO_LIMIT = std::numeric_limits<double>::infinity();
 /* ---------------------------------------------------------------------- */
 
 FixSPHGodunovIntegrate::FixSPHGodunovIntegrate(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), hub_(nullptr), cvisc_(0.125), ccfl_(0.3), dtmax_(NO_LIMIT), adapt_(true),
+    Fix(lmp, narg, arg), hub_(nullptr), cvisc_(0.125), ccfl_(0.3), dtmax_(NO_LIMIT), adapt_(true), until_(NO_LIMIT),
     dt_viscous_(NO_LIMIT), dt_signal_(NO_LIMIT)
 {
   int iarg = 3;
@@ -38,6 +40,8 @@ FixSPHGodunovIntegrate::FixSPHGodunovIntegrate(LAMMPS *lmp, int narg, char **arg
       if (number <= 0.0)
         error->all(FLERR, "Fix sph/godunov/integrate {} must be > 0, not {}", key, value);
       (key == "cvisc" ? cvisc_ : key == "ccfl" ? ccfl_ : dtmax_) = number;
+    } else if (key == "until") {
+      until_ = utils::numeric(FLERR, value, false, lmp);
     } else if (key == "adapt") {
       adapt_ = utils::logical(FLERR, value, false, lmp);
     } else {
@@ -114,8 +118,14 @@ void FixSPHGodunovIntegrate::end_of_step()
   set_timestep();
 }
 
+void FixSPHGodunovIntegrate::post_run()
+{
+  if (std::isfinite(until_)) timer->reset_timeout();
+}
+
 /* ----------------------------------------------------------------------
-   dt = min(cvisc min h^2/nu, ccfl min h/v_sig, dtmax) for the next step
+   dt = min(cvisc min h^2/nu, ccfl min h/v_sig, dtmax) for the next step,
+   shortened to land on the until time, where the run stops
 ------------------------------------------------------------------------- */
 
 void FixSPHGodunovIntegrate::set_timestep()
@@ -124,9 +134,24 @@ void FixSPHGodunovIntegrate::set_timestep()
   hub_->stability_scales(viscous, signal);
   dt_viscous_ = cvisc_ * viscous;
   dt_signal_ = ccfl_ * signal;
-  if (!adapt_) return;
-  const double dt = std::min(std::min(dt_viscous_, dt_signal_), dtmax_);
-  if (!std::isfinite(dt) || dt == update->dt) return;
+  double dt = update->dt;
+  if (adapt_) {
+    const double limit = std::min(std::min(dt_viscous_, dt_signal_), dtmax_);
+    if (std::isfinite(limit)) dt = limit;
+  }
+  if (std::isfinite(until_)) {
+    const double now = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+    const double remaining = until_ - now;
+    if (remaining <= 1.0e-10 * std::max(std::fabs(until_), dt)) {
+      if (comm->me == 0)
+        utils::logmesg(lmp, "Fix sph/godunov/integrate: reached time {} at step {}\n", now,
+                       update->ntimestep);
+      timer->force_timeout();
+      return;
+    }
+    dt = std::min(dt, remaining);
+  }
+  if (dt == update->dt) return;
 
   update->update_time();
   update->dt = dt;

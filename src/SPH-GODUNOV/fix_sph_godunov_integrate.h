@@ -25,12 +25,14 @@ class FixSPHGodunovIntegrate : public Fix {
   void setup(int) override;
   void initial_integrate(int) override;
   void end_of_step() override;
+  void post_run() override;
   double compute_vector(int) override;
 
  private:
   class FixSPHGodunov *hub_;
   double cvisc_, ccfl_, dtmax_;
   bool adapt_;
+  double until_;                     // end time of the run, or infinity
   double dt_viscous_, dt_signal_;    // the two limits of the last step
 
   void set_timestep();

@@ -1,0 +1,78 @@
+"""Shared set-ups for the SPH-GODUNOV test suite: one LAMMPS instance per test."""
+
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import sphgodunov  # noqa: F401  (loads MPICH and puts the plugin on LAMMPS_PLUGIN_PATH)
+from lammps import LMP_STYLE_ATOM, LMP_TYPE_VECTOR, lammps
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+EXAMPLES = os.path.join(REPO, "examples")
+
+
+@pytest.fixture
+def lmp():
+    """A fresh LAMMPS instance with the plugin, closed in teardown."""
+    instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    yield instance
+    instance.close()
+
+
+def periodic_lattice(lmp, n, *, eta=1.0, kernel="gaussian", mutual=True, dims=2):
+    """n^d particles at the cell centres of a periodic unit box, rho = 1, fix sph/godunov."""
+    dx = 1.0 / n
+    support = 3.0 if kernel == "gaussian" else 2.0
+    rc = support * (np.sqrt(2.0) if mutual else 1.0) * eta * dx * 1.02
+    lmp.commands_string(f"""
+        units lj
+        dimension {dims}
+        boundary p p p
+        atom_style atomic
+        comm_modify vel yes
+        lattice {'sq' if dims == 2 else 'sc'} {1.0 / dx ** dims} origin 0.5 0.5 {0.0 if dims == 2 else 0.5}
+        region box block 0 1 0 1 {'-0.5 0.5' if dims == 2 else '0 1'} units box
+        create_box 1 box
+        create_atoms 1 box
+        mass 1 {dx ** dims}
+        neighbor {0.3 * dx} bin
+        fix sph all sph/godunov cutoff {rc} eta {eta} kernel {kernel} mutual {'yes' if mutual else 'no'}
+    """)
+    return dx
+
+
+def per_atom(lmp, name):
+    """A per-atom array of the owned atoms, sorted by atom ID."""
+    ids = lmp.numpy.extract_atom("id")
+    nlocal = lmp.extract_global("nlocal")
+    order = np.argsort(ids[:nlocal])
+    data = lmp.numpy.extract_atom(name)
+    return np.array(data[:nlocal])[order]
+
+
+def energy_rate(lmp, fix_id="sph"):
+    """de/dt (total-energy form) of fix sph/godunov, sorted by atom ID."""
+    ids = lmp.numpy.extract_atom("id")
+    nlocal = lmp.extract_global("nlocal")
+    order = np.argsort(ids[:nlocal])
+    return np.array(lmp.numpy.extract_fix(fix_id, LMP_STYLE_ATOM, LMP_TYPE_VECTOR)[:nlocal])[order]
+
+
+def mpirun():
+    """The mpirun of the `mpich` wheel, beside this Python."""
+    candidate = os.path.join(os.path.dirname(sys.executable), "mpirun")
+    return candidate if os.path.exists(candidate) else shutil.which("mpirun")
+
+
+def run_lmp(args, nprocs=1, cwd=None, timeout=900):
+    """Run the wheel's `lmp` command (optionally under mpirun) and return its output."""
+    lmp_cmd = os.path.join(os.path.dirname(sys.executable), "lmp")
+    cmd = [lmp_cmd] + list(args)
+    if nprocs > 1:
+        cmd = [mpirun(), "-np", str(nprocs)] + cmd
+    result = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
+    return result

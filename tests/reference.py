@@ -1,0 +1,70 @@
+"""An independent numpy implementation of the SPH-GODUNOV viscous operator, written from
+method-notes sections 2-3 (O(N^2), 2D, periodic unit box with minimum images), to check
+the C++ pair loops on disordered particle sets to round-off."""
+
+import numpy as np
+from scipy.special import erf
+
+
+def gaussian(r2, h, dim=2):
+    """Gaussian truncated at 3h and renormalised: value W and F = (1/r) dW/dr."""
+    inside = {1: erf(3.0), 2: 1.0 - np.exp(-9.0),
+              3: erf(3.0) - 6.0 / np.sqrt(np.pi) * np.exp(-9.0)}[dim]
+    w = np.where(r2 < 9.0 * h * h, np.exp(-r2 / (h * h)) / (np.sqrt(np.pi) * h) ** dim / inside, 0.0)
+    return w, -2.0 / (h * h) * w
+
+
+def separations(x):
+    """x_i - x_j with minimum images in the periodic unit box, shape (N, N, 3)."""
+    d = x[:, None, :] - x[None, :, :]
+    d[..., :2] -= np.round(d[..., :2])
+    return d
+
+
+def viscous_operator(x, v, m, rho, h, nu, *, symmetric=True, volume="linear",
+                     smoothed=False, mutual=np.sqrt(2.0), trace=2.0 / 3.0):
+    """Acceleration (eqs. 15-18) and total-energy rate de/dt (method-notes section 3)."""
+    d = separations(x)
+    r2 = np.sum(d * d, axis=-1)
+    np.fill_diagonal(r2, np.inf)          # no self pair
+    _, F = gaussian(r2, h[:, None])       # grad_i W(x_i - x_j, h_i) = F_ij d_ij
+    dv = v[None, :, :] - (v[:, None, :] if symmetric else 0.0)   # v_j - v_i
+    G = np.einsum("ij,ija,ijb->iab", (m / rho)[None, :] * F, dv, d)
+    sigma = G + np.transpose(G, (0, 2, 1))
+    div = np.trace(G, axis1=1, axis2=2)
+    for a in range(2):
+        sigma[:, a, a] -= trace * div
+
+    if smoothed:
+        hij = 0.5 * (h[:, None] + h[None, :])
+        r2s = r2.copy()
+        np.fill_diagonal(r2s, 0.0)
+        w, _ = gaussian(r2s, mutual * hij)
+        eta = np.sum(m[None, :] * nu[None, :] * w, axis=1)
+    else:
+        eta = rho * nu
+
+    _, Fi = gaussian(r2, mutual * h[:, None])
+    _, Fj = gaussian(r2, mutual * h[None, :])
+    Vi, Vj = 1.0 / rho[:, None], 1.0 / rho[None, :]
+    if volume == "point":
+        V2i, V2j = Vi ** 2 + 0 * Vj, Vj ** 2 + 0 * Vi
+    else:
+        delta = np.sqrt(np.where(np.isinf(r2), 1.0, r2))
+        C, D = (Vi - Vj) / delta, 0.5 * (Vi + Vj)
+        V2i, V2j = D ** 2 + C ** 2 * h[:, None] ** 2 / 4, D ** 2 + C ** 2 * h[None, :] ** 2 / 4
+    sig_d_i = np.einsum("iab,ijb->ija", sigma, d)
+    sig_d_j = np.einsum("jab,ijb->ija", sigma, d)
+    term = ((m[None, :] * eta[:, None] * V2i * Fi)[..., None] * sig_d_i
+            + (m[None, :] * eta[None, :] * V2j * Fj)[..., None] * sig_d_j)
+    accel = term.sum(axis=1)
+    vstar = 0.5 * (v[:, None, :] + v[None, :, :])
+    dedt = np.sum(vstar * term, axis=(1, 2))
+    return accel, dedt
+
+
+def density(x, m, h):
+    """rho_i = sum_j m_j W(x_i - x_j, h_i), self included."""
+    d = separations(x)
+    w, _ = gaussian(np.sum(d * d, axis=-1), h[:, None])
+    return np.sum(m[None, :] * w, axis=1)

@@ -1,0 +1,218 @@
+"""Operator checks of pair_style sph/viscous/double-sum (method-notes section 5): run 0 on a
+lattice with an analytic velocity field, no time integration."""
+
+import numpy as np
+import pytest
+
+import reference
+from conftest import energy_rate, per_atom, periodic_lattice
+
+
+def sine_shear(lmp, n, *, nu=0.1, amplitude=0.1, translation=0.0, pair_options="", **lattice):
+    """v_x = A sin(2 pi y) + U, v_y = U on a periodic n x n lattice; returns y, a, du/dt, de/dt."""
+    dx = periodic_lattice(lmp, n, **lattice)
+    lmp.commands_string(f"""
+        pair_style sph/viscous/double-sum {pair_options}
+        pair_coeff * * {nu}
+        variable vx atom {amplitude}*sin(2*PI*y)+{translation}
+        velocity all set v_vx {translation} 0 units box
+        run 0
+    """)
+    mass = dx * dx
+    y = per_atom(lmp, "x")[:, 1]
+    v = per_atom(lmp, "v")
+    accel = per_atom(lmp, "f") / mass
+    dedt = energy_rate(lmp)
+    dudt = dedt - np.sum(v * accel, axis=1)   # xdot* -> v as dt -> 0
+    return y, accel, dudt, dedt * mass
+
+
+def relative_rms(numerical, exact):
+    return np.sqrt(np.mean((numerical - exact) ** 2)) / np.sqrt(np.mean(exact ** 2))
+
+
+# Given a sine shear, when the viscous acceleration is computed, then it is nu d2v/dy2 with a
+# second-order error. Measured (Gaussian, h = dx, linear V^2): 5.543e-2 at 24^2, 1.841e-2 at
+# 48^2, as method-notes' independent numpy check (5.5%, 1.85%); thresholds 1% above those.
+@pytest.mark.parametrize("n, threshold", [(24, 0.0560), (48, 0.0186)])
+def test_sine_shear_acceleration_is_nu_laplacian(lmp, n, threshold):
+    nu, amplitude, k = 0.1, 0.1, 2 * np.pi
+    y, accel, _, _ = sine_shear(lmp, n, nu=nu, amplitude=amplitude)
+    exact = -nu * k * k * amplitude * np.sin(k * y)
+    assert relative_rms(accel[:, 0], exact) < threshold
+    assert np.abs(accel[:, 1]).max() < 1e-13   # measured 1.3e-14: no force across the shear
+
+
+def test_sine_shear_error_is_second_order():
+    errors = []
+    from lammps import lammps
+    for n in (24, 48):
+        instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+        y, accel, _, _ = sine_shear(instance, n)
+        instance.close()
+        errors.append(relative_rms(accel[:, 0], -0.1 * (2 * np.pi) ** 2 * 0.1 * np.sin(2 * np.pi * y)))
+    # measured ratio 3.01 for a doubling of resolution (second order in k h would be 4)
+    assert errors[0] / errors[1] > 2.9
+
+
+# Given a sine shear, the heating du/dt is the dissipation nu (dv_x/dy)^2. Measured: 9.638e-2
+# at 24^2 and 2.913e-2 at 48^2 (method-notes: 3% at 48^2); thresholds 1% above.
+@pytest.mark.parametrize("n, threshold", [(24, 0.0974), (48, 0.0295)])
+def test_sine_shear_heating_is_dissipation(lmp, n, threshold):
+    nu, amplitude, k = 0.1, 0.1, 2 * np.pi
+    y, _, dudt, _ = sine_shear(lmp, n, nu=nu, amplitude=amplitude)
+    assert relative_rms(dudt, nu * (amplitude * k * np.cos(k * y)) ** 2) < threshold
+
+
+def test_total_energy_rate_closes_pair_by_pair(lmp):
+    # sum_i m_i (du_i/dt + v_i . a_i) = sum_i m_i de_i/dt: measured |sum| / sum|.| = 1.8e-17
+    _, _, _, mass_dedt = sine_shear(lmp, 48)
+    assert abs(mass_dedt.sum()) / np.abs(mass_dedt).sum() < 1e-14
+
+
+@pytest.mark.parametrize("n", [24, 48])
+def test_uniform_translation_changes_nothing(n):
+    from lammps import lammps
+    results = []
+    for translation in (0.0, 0.7):
+        instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+        results.append(sine_shear(instance, n, translation=translation))
+        instance.close()
+    (_, a0, h0, _), (_, a1, h1, _) = results
+    # measured: acceleration 1.3e-14, heating 4.5e-14 relative to their maxima
+    assert np.abs(a1 - a0).max() / np.abs(a0).max() < 1e-12
+    assert np.abs(h1 - h0).max() / np.abs(h0).max() < 1e-12
+
+
+def test_uniform_flow_has_no_viscous_effect(lmp):
+    _, accel, dudt, _ = sine_shear(lmp, 24, amplitude=0.0, translation=0.3)
+    assert np.abs(accel).max() == 0.0   # measured exactly 0 with the symmetric gradient eq. (15)
+    assert np.abs(dudt).max() == 0.0
+
+
+@pytest.mark.parametrize("n, threshold", [(24, 7.22e-2), (48, 1.96e-2)])
+def test_spline_kernel_sine_shear(lmp, n, threshold):
+    # cubic spline, h = 1.5 dx: measured relative rms error 7.146e-2 at 24^2, 1.942e-2 at 48^2
+    # (and 5.99e-3 at 96^2); at h = dx the spline's lattice error stalls near 2.5%
+    y, accel, _, _ = sine_shear(lmp, n, kernel="spline", eta=1.5)
+    exact = -0.1 * (2 * np.pi) ** 2 * 0.1 * np.sin(2 * np.pi * y)
+    assert relative_rms(accel[:, 0], exact) < threshold
+
+
+def test_same_h_option_sine_shear(lmp):
+    # `mutual no` (PySPH's same-h sums): measured 1.725e-2 at 48^2
+    y, accel, _, _ = sine_shear(lmp, 48, mutual=False)
+    exact = -0.1 * (2 * np.pi) ** 2 * 0.1 * np.sin(2 * np.pi * y)
+    assert relative_rms(accel[:, 0], exact) < 1.75e-2
+
+
+def linear_shear(lmp, n, *, shear=0.3, nu=0.2, translation=0.0):
+    """v_x = S y + U between boundary layers that hold the same field; interior atoms only."""
+    dx = 1.0 / n
+    rc = 3 * np.sqrt(2) * dx * 1.02
+    wall = np.ceil(rc / dx) * dx
+    lmp.commands_string(f"""
+        units lj
+        dimension 2
+        boundary p f p
+        atom_style atomic
+        comm_modify vel yes
+        lattice sq {n * n} origin 0.5 0.5 0.0
+        region box block 0 1 {-wall} {1 + wall} -0.5 0.5 units box
+        create_box 2 box
+        region inner block 0 1 0 1 INF INF units box
+        region outer block 0 1 0 1 INF INF units box side out
+        create_atoms 1 region inner
+        create_atoms 2 region outer
+        mass * {dx * dx}
+        group edge type 2
+        fix sph all sph/godunov cutoff {rc}
+        set group edge d_rho 1.0
+        pair_style sph/viscous/double-sum
+        pair_coeff * * {nu}
+        variable vx atom {shear}*y+{translation}
+        velocity all set v_vx {translation} 0 units box
+        fix edge edge sph/godunov/block vx v_vx vy {translation}
+        run 0
+    """)
+    x = per_atom(lmp, "x")
+    v = per_atom(lmp, "v")
+    accel = per_atom(lmp, "f") / (dx * dx)
+    dudt = energy_rate(lmp) - np.sum(v * accel, axis=1)
+    interior = (x[:, 1] > 0.3) & (x[:, 1] < 0.7)
+    return accel[interior], dudt[interior]
+
+
+@pytest.mark.parametrize("translation", [0.0, 0.5])
+def test_linear_shear_heating_is_nu_s_squared(lmp, translation):
+    shear, nu = 0.3, 0.2
+    accel, dudt = linear_shear(lmp, 32, shear=shear, nu=nu, translation=translation)
+    assert np.abs(accel).max() < 1e-13   # measured 3.7e-15
+    # measured 5.76e-3 relative at 32 and 64 particles per unit length (the lattice sum of the
+    # Gaussian at h = dx, not resolution), with and without the translation
+    assert np.abs(dudt / (nu * shear ** 2) - 1.0).max() < 6.0e-3
+
+
+# ---- the C++ loops against the independent numpy implementation, disordered particles ----
+
+def disordered_cloud(lmp, pair_options):
+    n = 12
+    dx = 1.0 / n
+    lmp.commands_string(f"""
+        units lj
+        dimension 2
+        boundary p p p
+        atom_style atomic
+        comm_modify vel yes
+        lattice sq {n * n} origin 0.5 0.5 0.0
+        region box block 0 1 0 1 -0.5 0.5 units box
+        create_box 2 box
+        create_atoms 1 box
+        set type 1 type/fraction 2 0.5 4821
+        mass 1 {dx * dx}
+        mass 2 {1.7 * dx * dx}
+        displace_atoms all random {0.15 * dx} {0.15 * dx} 0 9127 units box
+        neighbor {0.3 * dx} bin
+        fix sph all sph/godunov cutoff {3 * np.sqrt(2) * 1.2 * 1.6 * dx} eta 1.2 htol 1e-10
+        velocity all create 1.0 5551 loop geom
+        variable nuv atom 0.05+0.1*x*x
+        pair_style sph/viscous/double-sum {pair_options}
+        pair_coeff 1 1 0.1
+        pair_coeff 2 2 0.3
+        run 0
+    """)
+    x, v, types = per_atom(lmp, "x"), per_atom(lmp, "v"), per_atom(lmp, "type")
+    mass = np.where(types == 1, 1.0, 1.7) * dx * dx
+    nu = 0.05 + 0.1 * x[:, 0] ** 2 if "nu v_nuv" in pair_options else np.where(types == 1, 0.1, 0.3)
+    return dict(x=x, v=v, m=mass, nu=nu, rho=per_atom(lmp, "d_rho"), h=per_atom(lmp, "d_h"),
+                accel=per_atom(lmp, "f") / mass[:, None], dedt=energy_rate(lmp))
+
+
+@pytest.mark.parametrize("pair_options", [
+    "", "gradient nonsymmetric", "volume point", "viscosity smoothed", "nu v_nuv",
+    "gradient nonsymmetric volume point viscosity smoothed nu v_nuv"])
+def test_matches_independent_implementation(lmp, pair_options):
+    c = disordered_cloud(lmp, pair_options)
+    # density pass: rho_i = sum_j m_j W(h_i) (measured 7.9e-16) and h_i = 1.2 (m_i/rho_i)^(1/2)
+    # to the iteration tolerance 1e-10 (measured 8.0e-11)
+    assert np.abs(c["rho"] - reference.density(c["x"], c["m"], c["h"])).max() < 1e-14
+    assert np.abs(c["h"] - 1.2 * np.sqrt(c["m"] / c["rho"])).max() / c["h"].max() < 2e-10
+    accel, dedt = reference.viscous_operator(
+        c["x"], c["v"], c["m"], c["rho"], c["h"], c["nu"],
+        symmetric="nonsymmetric" not in pair_options,
+        volume="point" if "point" in pair_options else "linear",
+        smoothed="smoothed" in pair_options)
+    # measured at most 8.5e-16 (acceleration) and 1.05e-15 (de/dt) relative to the maxima
+    assert np.abs(c["accel"] - accel).max() / np.abs(accel).max() < 1e-13
+    assert np.abs(c["dedt"] - dedt).max() / np.abs(dedt).max() < 1e-13
+
+
+def test_options_change_the_result(lmp):
+    """Each keyword reaches the loops: on the disordered cloud every option moves the result."""
+    from lammps import lammps
+    base = disordered_cloud(lmp, "")["accel"]
+    for option in ("gradient nonsymmetric", "volume point", "viscosity smoothed", "nu v_nuv"):
+        instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+        other = disordered_cloud(instance, option)["accel"]
+        instance.close()
+        assert np.abs(other - base).max() / np.abs(base).max() > 1e-3, option
