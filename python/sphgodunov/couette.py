@@ -1,0 +1,33 @@
+"""Reading and scoring the profiles that examples/couette/in.couette writes."""
+
+import glob
+import os
+
+import numpy as np
+
+from .analytic import couette_velocity
+
+
+def read_dump(path):
+    """Columns of a `write_dump ... custom` file as a dict of arrays (one snapshot)."""
+    with open(path) as f:
+        lines = f.readlines()
+    header = next(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
+    names = lines[header].split()[2:]
+    data = np.loadtxt(lines[header + 1:], ndmin=2)
+    return {name: data[:, k] for k, name in enumerate(names)}
+
+
+def profiles(folder):
+    """{t/t_nu: dump columns} of every profile_<t>.dump in folder."""
+    result = {}
+    for path in glob.glob(os.path.join(folder, "profile_*.dump")):
+        t = float(os.path.basename(path)[len("profile_"):-len(".dump")])
+        result[t] = read_dump(path)
+    return dict(sorted(result.items()))
+
+
+def l2_error(profile, t_over_tnu, nu, v0=0.1):
+    """Root-mean-square |v_x - eq. (26)| over the fluid particles, in units of v0."""
+    exact = couette_velocity(profile["y"], t_over_tnu / nu, nu, v0=v0)
+    return float(np.sqrt(np.mean((profile["vx"] - exact) ** 2)) / v0)

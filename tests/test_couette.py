@@ -1,0 +1,73 @@
+"""Plane Couette flow, viscosity only (Cha & Wood Secs. 4.1-4.2, Fig. 1), against eq. (26):
+the example input examples/couette/in.couette run through the LAMMPS Python module."""
+
+import os
+
+import numpy as np
+import pytest
+
+from conftest import EXAMPLES, run_lmp
+from lammps import lammps
+from sphgodunov.couette import l2_error, profiles
+
+INPUT = os.path.join(EXAMPLES, "couette", "in.couette")
+
+
+def run_couette(folder, n, nu, times):
+    """Run in.couette to the given times (units of t_nu); returns {t: profile}."""
+    args = ["-log", "none", "-screen", "none", "-nocite",
+            "-var", "n", str(n), "-var", "nu", str(nu), "-var", "tend", str(max(times)),
+            "-var", "out", str(folder), "-var", "tout"] + [str(t) for t in times]
+    instance = lammps(cmdargs=args)
+    try:
+        instance.file(INPUT)
+    finally:
+        instance.close()
+    return profiles(str(folder))
+
+
+# Given the paper's set-up at 32 x 32, when it runs to 0.05 and 0.15 t_nu, then the rms error
+# against eq. (26) in units of v0 is at the level method-notes gives for a correct double sum
+# (about 1e-3 to 3e-3; a factor-2 error in eta gives 0.1). Measured:
+#   nu = 1.0: 3.025e-3 at 0.05 t_nu, 2.165e-3 at 0.15 t_nu
+#   nu = 0.1: 3.081e-3 at 0.05 t_nu, 2.230e-3 at 0.15 t_nu
+# thresholds about 2% above.
+@pytest.mark.parametrize("nu, thresholds", [(1.0, {0.05: 3.09e-3, 0.15: 2.21e-3}),
+                                            (0.1, {0.05: 3.15e-3, 0.15: 2.28e-3})])
+def test_couette_profile_matches_eq26(tmp_path, nu, thresholds):
+    result = run_couette(tmp_path, 32, nu, sorted(thresholds))
+    assert sorted(result) == sorted(thresholds)
+    for t, threshold in thresholds.items():
+        profile = result[t]
+        assert len(profile["vx"]) == 32 * 32
+        assert np.all(np.isfinite(profile["vx"]))
+        assert l2_error(profile, t, nu) < threshold, t
+
+
+def test_couette_error_falls_with_resolution(tmp_path):
+    # measured at 0.05 t_nu, nu = 1: 1.173e-2 at n = 16, 3.025e-3 at n = 32 (ratio 3.88)
+    coarse = run_couette(tmp_path / "n16", 16, 1.0, [0.05])[0.05]
+    fine = run_couette(tmp_path / "n32", 32, 1.0, [0.05])[0.05]
+    e16, e32 = l2_error(coarse, 0.05, 1.0), l2_error(fine, 0.05, 1.0)
+    assert e16 < 1.19e-2
+    assert e16 / e32 > 3.5
+
+
+@pytest.mark.mpi
+@pytest.mark.parametrize("nprocs", [2, 3])
+def test_couette_is_independent_of_the_number_of_ranks(tmp_path, nprocs):
+    """The same profile on 1 and on 2 or 3 MPI ranks (the wheel's lmp under mpirun)."""
+    folders = {}
+    for ranks in (1, nprocs):
+        folders[ranks] = tmp_path / f"np{ranks}"
+        result = run_lmp(["-in", INPUT, "-log", "none", "-nocite", "-var", "n", "32",
+                          "-var", "nu", "1.0", "-var", "tend", "0.05", "-var", "tout", "0.05",
+                          "-var", "out", str(folders[ranks])], nprocs=ranks,
+                         cwd=os.path.dirname(INPUT))
+        assert result.returncode == 0, result.stdout[-2000:] + result.stderr[-2000:]
+        assert f"on {ranks} procs" in result.stdout
+    serial = profiles(str(folders[1]))[0.05]
+    parallel = profiles(str(folders[nprocs]))[0.05]
+    # measured: identical to the last bit on 2 and 3 ranks; allow round-off
+    for column in ("x", "y", "vx", "vy", "d_rho", "d_h"):
+        assert np.abs(serial[column] - parallel[column]).max() < 1e-13, column
