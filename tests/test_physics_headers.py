@@ -1,0 +1,26 @@
+"""Builds and runs the C++ unit tests of the physics headers (no LAMMPS involved)."""
+
+import os
+import subprocess
+from importlib import metadata
+
+from conftest import REPO
+
+
+def eigen_include():
+    for f in metadata.files("cmeel-eigen") or []:
+        if str(f).endswith("Eigen/Core"):
+            return os.path.dirname(os.path.dirname(str(f.locate())))
+    return "/usr/include/eigen3"
+
+
+def test_physics_headers(tmp_path):
+    exe = tmp_path / "test_physics_headers"
+    compile_cmd = ["g++", "-std=c++17", "-O2", "-Wall", "-Wextra", "-Werror",
+                   "-I", os.path.join(REPO, "src", "SPH-GODUNOV"), "-isystem", eigen_include(),
+                   os.path.join(REPO, "tests", "unit", "test_physics_headers.cpp"), "-o", str(exe)]
+    subprocess.run(compile_cmd, check=True)
+    result = subprocess.run([str(exe)], capture_output=True, text=True)
+    print(result.stdout)
+    assert result.returncode == 0, result.stdout
+    assert result.stdout.strip().endswith("0 failed")

@@ -1,0 +1,44 @@
+"""The plugin loads into the wheel's LAMMPS, registers its styles, and matches the host version."""
+
+import os
+import subprocess
+import sys
+from importlib import metadata
+
+import sphgodunov
+from conftest import run_lmp
+
+
+def test_styles_are_registered(lmp):
+    loaded = lmp.available_plugins()
+    for style, names in sphgodunov.STYLES.items():
+        for name in names:
+            assert [style, name] in loaded
+            assert lmp.has_style(style, name)
+
+
+def test_plugin_reports_the_host_version(tmp_path):
+    """The host prints 'compiled for LAMMPS version ...' only when the versions differ."""
+    script = tmp_path / "in.list"
+    script.write_text("plugin list\n")
+    result = run_lmp(["-in", str(script), "-log", "none"])
+    assert result.returncode == 0, result.stderr
+    assert "sph/viscous/double-sum" in result.stdout
+    assert "compiled for LAMMPS version" not in result.stdout
+    assert "LAMMPS (22 Jul 2025" in result.stdout
+
+
+def test_plugin_load_into_a_plain_lammps(tmp_path):
+    """`plugin load` of the .so into the wheel's own binary, without the entry point."""
+    import lammps
+    binary = os.path.join(os.path.dirname(lammps.__file__), "lmp")
+    mpi_lib = next(f for f in metadata.files("mpich") if str(f).endswith("libmpi.so.12"))
+    env = {k: v for k, v in os.environ.items() if k != "LAMMPS_PLUGIN_PATH"}
+    env["LD_LIBRARY_PATH"] = os.path.dirname(str(mpi_lib.locate()))
+    script = tmp_path / "in.load"
+    script.write_text(f"plugin load {sphgodunov.plugin_file()}\nplugin list\n")
+    result = subprocess.run([binary, "-in", str(script), "-log", "none"], env=env,
+                            capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "fix style plugin sph/godunov/integrate" in result.stdout
+    assert "Loading plugin" in result.stdout
