@@ -92,6 +92,7 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
   size_peratom_cols = 0;
   peratom_freq = 1;
   comm_forward = GRADIENT_COMPONENTS;
+  comm_reverse = 1;
   dynamic_group_allow = 0;
 }
 
@@ -109,7 +110,7 @@ FixSPHGodunov::~FixSPHGodunov()
 
 int FixSPHGodunov::setmask()
 {
-  return PRE_FORCE;
+  return PRE_FORCE | PRE_REVERSE;
 }
 
 /* ----------------------------------------------------------------------
@@ -160,11 +161,6 @@ double *FixSPHGodunov::smoothing_length() const
   return atom->dvector[index_h_];
 }
 
-double FixSPHGodunov::particle_mass(int i) const
-{
-  return atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-}
-
 /* ---------------------------------------------------------------------- */
 
 FixSPHGodunov *FixSPHGodunov::find(LAMMPS *lmp, const char *caller)
@@ -189,8 +185,6 @@ void FixSPHGodunov::request_velocity_gradient(GradientForm form, const char *req
 void FixSPHGodunov::init()
 {
   update_state();
-  if (!atom->rmass_flag && !atom->mass_setflag)
-    error->all(FLERR, "Fix sph/godunov requires atom masses");
   if (!comm->ghost_velocity)
     error->all(FLERR, "Fix sph/godunov requires ghost velocities: use comm_modify vel yes");
   if (!force->pair) error->all(FLERR, "Fix sph/godunov requires a pair style of SPH-GODUNOV");
@@ -231,9 +225,25 @@ void FixSPHGodunov::pre_force(int)
     comm->forward_comm(this, GRADIENT_COMPONENTS);
   }
 
-  for (int i = 0; i < atom->nlocal; ++i) energy_rate_[i] = 0.0;
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; ++i) energy_rate_[i] = 0.0;
   viscous_scale_local_ = std::numeric_limits<double>::infinity();
   signal_scale_local_ = std::numeric_limits<double>::infinity();
+}
+
+/* ----------------------------------------------------------------------
+   after the pair styles: the de/dt they gave ghost atoms (half lists with
+   newton on) goes back to the owners, once for all styles
+------------------------------------------------------------------------- */
+
+void FixSPHGodunov::setup_pre_reverse(int eflag, int vflag)
+{
+  pre_reverse(eflag, vflag);
+}
+
+void FixSPHGodunov::pre_reverse(int, int)
+{
+  if (force->newton_pair) comm->reverse_comm(this);
 }
 
 /* ----------------------------------------------------------------------
@@ -273,15 +283,16 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
       continue;
     }
 
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double *xi = x[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     auto density_at = [&](double hh) {
       double sum = mi * kernel.value(0.0, hh);
       for (int jj = 0; jj < jnum; ++jj) {
         const int j = jlist[jj] & NEIGHMASK;
-        const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
-        sum += particle_mass(j) * kernel.value(dx * dx + dy * dy + dz * dz, hh);
+        double rsq = 0.0;
+        for (int b = 0; b < Kernel::dimension; ++b) rsq += (xi[b] - x[j][b]) * (xi[b] - x[j][b]);
+        sum += particle_mass(j) * kernel.value(rsq, hh);
       }
       return sum;
     };
@@ -337,6 +348,7 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
 
 template <class Kernel> void FixSPHGodunov::compute_velocity_gradient(const Kernel &kernel)
 {
+  constexpr int DIM = Kernel::dimension;
   double **x = atom->x;
   double **v = atom->v;
   const double *rho = density();
@@ -351,19 +363,24 @@ template <class Kernel> void FixSPHGodunov::compute_velocity_gradient(const Kern
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
     double g[GRADIENT_COMPONENTS] = {0.0};
-    const double vi[3] = {symmetric * v[i][0], symmetric * v[i][1], symmetric * v[i][2]};
+    double vi[3] = {0.0, 0.0, 0.0};
+    for (int a = 0; a < DIM; ++a) vi[a] = symmetric * v[i][a];
+    const double hi = h[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; ++jj) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
-      const double f = kernel.gradient_factor(rsq, h[i]);
+      double del[3], rsq = 0.0;
+      for (int b = 0; b < DIM; ++b) {
+        del[b] = x[i][b] - x[j][b];
+        rsq += del[b] * del[b];
+      }
+      const double f = kernel.gradient_factor(rsq, hi);
       if (f == 0.0) continue;
       const double weight = particle_mass(j) / rho[j] * f;
-      for (int a = 0; a < 3; ++a) {
+      for (int a = 0; a < DIM; ++a) {
         const double dv = weight * (v[j][a] - vi[a]);
-        for (int b = 0; b < 3; ++b) g[3 * a + b] += dv * del[b];
+        for (int b = 0; b < DIM; ++b) g[3 * a + b] += dv * del[b];
       }
     }
     for (int c = 0; c < GRADIENT_COMPONENTS; ++c) velocity_gradient_[i][c] = g[c];
@@ -459,6 +476,17 @@ void FixSPHGodunov::unpack_forward_comm(int n, int first, double *buf)
     for (int i = first; i < last; ++i)
       for (int c = 0; c < GRADIENT_COMPONENTS; ++c) velocity_gradient_[i][c] = buf[m++];
   }
+}
+
+int FixSPHGodunov::pack_reverse_comm(int n, int first, double *buf)
+{
+  for (int k = 0; k < n; ++k) buf[k] = energy_rate_[first + k];
+  return n;
+}
+
+void FixSPHGodunov::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  for (int k = 0; k < n; ++k) energy_rate_[list[k]] += buf[k];
 }
 
 /* ---------------------------------------------------------------------- */

@@ -17,6 +17,7 @@ FixStyle(sph/godunov,FixSPHGodunov);
 #ifndef LMP_FIX_SPH_GODUNOV_H
 #define LMP_FIX_SPH_GODUNOV_H
 
+#include "atom.h"
 #include "fix.h"
 #include "sph_kernel.h"
 
@@ -34,9 +35,13 @@ class FixSPHGodunov : public Fix {
   void init_list(int, class NeighList *) override;
   void setup_pre_force(int) override;
   void pre_force(int) override;
+  void setup_pre_reverse(int, int) override;
+  void pre_reverse(int, int) override;
   double compute_vector(int) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
   // ---- what the other styles of the package use --------------------------------
@@ -45,9 +50,12 @@ class FixSPHGodunov : public Fix {
   double *density() const;           // rho, owned and ghost atoms
   double *internal_energy() const;   // u, owned atoms
   double *smoothing_length() const;  // h, owned and ghost atoms
-  double *energy_rate() const { return energy_rate_; }    // de/dt, owned atoms (total-energy form)
+  double *energy_rate() const { return energy_rate_; }    // de/dt (total-energy form), owned + ghost
   double **velocity_gradient() const { return velocity_gradient_; }    // [i][3a+b], owned + ghost
-  double particle_mass(int i) const;
+  double particle_mass(int i) const
+  {
+    return atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+  }
 
   SPHGodunov::KernelKind kernel() const { return kernel_; }
   double cutoff() const { return cutoff_; }

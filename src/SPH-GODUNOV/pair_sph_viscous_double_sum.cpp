@@ -40,6 +40,7 @@ PairSPHViscousDoubleSum::PairSPHViscousDoubleSum(LAMMPS *lmp) :
   restartinfo = 1;
   no_virial_fdotr_compute = 1;
   comm_forward = 1;
+  comm_reverse = 1;
 }
 
 PairSPHViscousDoubleSum::~PairSPHViscousDoubleSum()
@@ -166,7 +167,7 @@ void PairSPHViscousDoubleSum::init_style()
       error->all(FLERR, "Pair style sph/viscous/double-sum: variable {} for nu is not atom-style",
                  nu_variable_);
   }
-  neighbor->add_request(this, NeighConst::REQ_FULL);
+  neighbor->add_request(this);
 }
 
 double PairSPHViscousDoubleSum::init_one(int, int)
@@ -226,25 +227,34 @@ void PairSPHViscousDoubleSum::update_viscosities()
 
 /* ----------------------------------------------------------------------
    eta_i = sum_j m_j nu_j W(x_i - x_j, sqrt(2) h_ij), h_ij = (h_i + h_j)/2   eq. (34)
+   the kernel is symmetric in i and j, so the half list adds to both
 ------------------------------------------------------------------------- */
 
 template <class Kernel> void PairSPHViscousDoubleSum::smooth_dynamic_viscosity(const Kernel &kernel)
 {
   double **x = atom->x;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
   const double *h = hub_->smoothing_length();
   const double s = hub_->mutual_smoothing_factor();
+
+  for (int i = 0; i < nall; i++) eta_[i] = 0.0;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    double sum = hub_->particle_mass(i) * nu_[i] * kernel.value(0.0, s * h[i]);
+    const double mi = hub_->particle_mass(i);
+    eta_[i] += mi * nu_[i] * kernel.value(0.0, s * h[i]);
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      sum += hub_->particle_mass(j) * nu_[j] *
-          kernel.value(dx * dx + dy * dy + dz * dz, s * 0.5 * (h[i] + h[j]));
+      double rsq = 0.0;
+      for (int b = 0; b < Kernel::dimension; b++) rsq += (x[i][b] - x[j][b]) * (x[i][b] - x[j][b]);
+      const double w = kernel.value(rsq, s * 0.5 * (h[i] + h[j]));
+      eta_[i] += hub_->particle_mass(j) * nu_[j] * w;
+      if (newton_pair || j < nlocal) eta_[j] += mi * nu_[i] * w;
     }
-    eta_[i] = sum;
   }
+  if (newton_pair) comm->reverse_comm(this);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -274,13 +284,18 @@ void PairSPHViscousDoubleSum::compute(int eflag, int vflag)
    with the sign of the convention of eq. (6) (method-notes section 3), and
    de_i/dt = the same sum with v*_ij . sigma, v*_ij = (v_i + v_j)/2; the
    integrator subtracts xdot*_i . a_i to obtain du/dt (method-notes section 3).
+   The bracket P_ij is antisymmetric, so a half list visits each pair once:
+   a_i += m_j P_ij, a_j -= m_i P_ij.
 ------------------------------------------------------------------------- */
 
 template <class Kernel> void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &kernel)
 {
+  constexpr int DIM = Kernel::dimension;
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
   const double *rho = hub_->density();
   const double *h = hub_->smoothing_length();
   double *dedt = hub_->energy_rate();
@@ -288,36 +303,50 @@ template <class Kernel> void PairSPHViscousDoubleSum::add_viscous_forces(const K
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    const Eigen::Map<const RowMatrix3> sigma_i(sigma_[i]);
-    const Eigen::Vector3d xi(x[i][0], x[i][1], x[i][2]);
-    const Eigen::Vector3d vi(v[i][0], v[i][1], v[i][2]);
+    const double *sigma_i = sigma_[i];
     const double hi = s * h[i];
-    Eigen::Vector3d accel = Eigen::Vector3d::Zero();
-    double energy_rate = 0.0;
+    const double mi = hub_->particle_mass(i);
+    double force_i[3] = {0.0, 0.0, 0.0};
+    double energy_rate_i = 0.0;
 
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const Eigen::Vector3d del = xi - Eigen::Vector3d(x[j][0], x[j][1], x[j][2]);
-      const double rsq = del.squaredNorm();
+      double del[3], rsq = 0.0;
+      for (int b = 0; b < DIM; b++) {
+        del[b] = x[i][b] - x[j][b];
+        rsq += del[b] * del[b];
+      }
       const double fi = kernel.gradient_factor(rsq, hi);
       const double fj = kernel.gradient_factor(rsq, s * h[j]);
       if (fi == 0.0 && fj == 0.0) continue;
 
       const auto vol = SPHGodunov::pair_volumes(volume_, rho[i], rho[j], std::sqrt(rsq), h[i], h[j]);
+      const double ci = eta_[i] * vol.at_hi * fi;
+      const double cj = eta_[j] * vol.at_hj * fj;
+      const double *sigma_j = sigma_[j];
       const double mj = hub_->particle_mass(j);
-      const Eigen::Map<const RowMatrix3> sigma_j(sigma_[j]);
-      const Eigen::Vector3d term = (mj * eta_[i] * vol.at_hi * fi) * (sigma_i * del) +
-          (mj * eta_[j] * vol.at_hj * fj) * (sigma_j * del);
-      accel += term;
-      energy_rate += 0.5 * (vi + Eigen::Vector3d(v[j][0], v[j][1], v[j][2])).dot(term);
+      double bracket[3], vstar_dot = 0.0;
+      for (int a = 0; a < DIM; a++) {
+        double si = 0.0, sj = 0.0;
+        for (int b = 0; b < DIM; b++) {
+          si += sigma_i[3 * a + b] * del[b];
+          sj += sigma_j[3 * a + b] * del[b];
+        }
+        bracket[a] = ci * si + cj * sj;
+        vstar_dot += 0.5 * (v[i][a] + v[j][a]) * bracket[a];
+      }
+      const double mimj = mi * mj;
+      for (int a = 0; a < DIM; a++) force_i[a] += mimj * bracket[a];
+      energy_rate_i += mj * vstar_dot;
+      if (newton_pair || j < nlocal) {
+        for (int a = 0; a < DIM; a++) f[j][a] -= mimj * bracket[a];
+        dedt[j] -= mi * vstar_dot;
+      }
     }
 
-    const double mi = hub_->particle_mass(i);
-    f[i][0] += mi * accel[0];
-    f[i][1] += mi * accel[1];
-    f[i][2] += mi * accel[2];
-    dedt[i] += energy_rate;
+    for (int a = 0; a < DIM; a++) f[i][a] += force_i[a];
+    dedt[i] += energy_rate_i;
   }
 }
 
@@ -334,6 +363,18 @@ void PairSPHViscousDoubleSum::unpack_forward_comm(int n, int first, double *buf)
 {
   double *dst = comm_stage_ == CommStage::KinematicViscosity ? nu_ : eta_;
   for (int k = 0; k < n; k++) dst[first + k] = buf[k];
+}
+
+// the smoothed viscosity that ghost atoms collected goes back to their owners
+int PairSPHViscousDoubleSum::pack_reverse_comm(int n, int first, double *buf)
+{
+  for (int k = 0; k < n; k++) buf[k] = eta_[first + k];
+  return n;
+}
+
+void PairSPHViscousDoubleSum::unpack_reverse_comm(int n, int *list_recv, double *buf)
+{
+  for (int k = 0; k < n; k++) eta_[list_recv[k]] += buf[k];
 }
 
 /* ---------------------------------------------------------------------- */

@@ -25,6 +25,7 @@ inline double inverse_power(double h, int dim)
 /// Gaussian of Inutsuka (2002) eq. (12): W = (1/(h sqrt(pi)))^d exp(-r^2/h^2), cut at r = 3h
 /// and divided by the mass fraction inside 3h so that it stays normalised.
 template <int DIM> struct GaussianKernel {
+  static constexpr int dimension = DIM;
   static constexpr double support = 3.0;
 
   static double normalisation()
@@ -36,9 +37,10 @@ template <int DIM> struct GaussianKernel {
     return std::pow(M_PI, -0.5 * DIM) / inside;
   }
 
+  static inline const double norm = normalisation();
+
   static double value(double rsq, double h)
   {
-    static const double norm = normalisation();
     const double qsq = rsq / (h * h);
     if (qsq >= support * support) return 0.0;
     return norm * inverse_power(h, DIM) * std::exp(-qsq);
@@ -52,6 +54,7 @@ template <int DIM> struct GaussianKernel {
 
 /// Cubic B-spline (M4, Monaghan & Lattanzio 1985) with support 2h.
 template <int DIM> struct CubicSplineKernel {
+  static constexpr int dimension = DIM;
   static constexpr double support = 2.0;
 
   static constexpr double normalisation()
