@@ -1,0 +1,71 @@
+"""Every example in docs/*.rst runs: each paragraph of a page's Examples block replaces the
+page's own line in a small complete set-up, which then runs a few steps."""
+
+import glob
+import os
+import re
+
+import numpy as np
+import pytest
+
+from conftest import REPO
+from lammps import lammps
+
+SETUP = """
+units lj
+dimension 2
+boundary p p p
+atom_style atomic
+comm_modify vel yes
+lattice sq 10000 origin 0.5 0.5 0.0
+region box block 0 1 0 1 -0.5 0.5 units box
+create_box 2 box
+create_atoms 1 box
+region low block INF INF 0 0.1 INF INF units box
+set region low type 2
+mass * 1e-4
+group fluid type 1
+group walls type 2
+neighbor 0.003 bin
+variable vx atom 0.1*sin(2*PI*y)
+velocity all set v_vx 0 0 units box
+variable vblock atom 0.05*y
+"""
+
+SLOTS = {
+    "fix_sph_godunov": "fix sph all sph/godunov cutoff 0.0433",
+    "pair_sph_viscous_double_sum": "pair_style sph/viscous/double-sum\npair_coeff * * 0.1",
+    "fix_sph_godunov_block": "fix blocks walls sph/godunov/block",
+    "fix_sph_godunov_integrate": "fix integrate fluid sph/godunov/integrate",
+}
+ORDER = ["fix_sph_godunov", "pair_sph_viscous_double_sum", "fix_sph_godunov_block",
+         "fix_sph_godunov_integrate"]
+
+
+def examples(page):
+    text = open(page).read()
+    block = text.split("Examples\n")[1].split("Description\n")[0]
+    code = block.split(".. code-block:: LAMMPS")[1]
+    lines = [line[3:] if line.startswith("   ") else line for line in code.splitlines()]
+    return [p.strip() for p in "\n".join(lines).split("\n\n") if p.strip()]
+
+
+PAGES = sorted(glob.glob(os.path.join(REPO, "docs", "*.rst")))
+CASES = [(os.path.basename(p)[:-4], ex) for p in PAGES for ex in examples(p)]
+
+
+def test_every_style_has_a_page():
+    assert sorted(SLOTS) == sorted(os.path.basename(p)[:-4] for p in PAGES)
+
+
+@pytest.mark.parametrize("page, example", CASES, ids=[f"{p}:{i}" for i, (p, _) in enumerate(CASES)])
+def test_doc_example_runs(page, example):
+    script = SETUP + "\n".join(example if name == page else SLOTS[name] for name in ORDER)
+    script += "\nset group walls d_rho 1.0\nrun 3\n"
+    lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    try:
+        lmp.commands_string(script)
+        v = np.array(lmp.numpy.extract_atom("v")[: lmp.extract_global("nlocal")])
+        assert np.all(np.isfinite(v))
+    finally:
+        lmp.close()
