@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# The test command: set up .venv from scratch if needed (tools/setup.sh), then run the suite,
+# MPI tests on 2 and 3 ranks included. Extra arguments go to pytest.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/setup.sh
+exec .venv/bin/python -m pytest -ra "$@"
