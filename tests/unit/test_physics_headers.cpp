@@ -1,7 +1,9 @@
 // Unit tests of the dependency-free physics headers (kernels, V^2_ij, shear stress).
 // Built and run by tests/test_physics_headers.py; prints "N passed, M failed".
 
+#include "sph_eos.h"
 #include "sph_kernel.h"
+#include "sph_riemann.h"
 #include "sph_viscous_stress.h"
 #include "sph_volume.h"
 
@@ -56,6 +58,68 @@ template <class Kernel> double gradient_error(double h)
   return worst;
 }
 
+// star states of Toro (2009, table 4.2), gamma = 1.4, to the 5-6 digits tabulated there
+static void riemann_tests()
+{
+  struct Case {
+    const char *name;
+    FluidState left, right;
+    double pstar, ustar, ptol, utol;
+  };
+  const Case cases[] = {
+      {"Sod", {1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 0.30313, 0.92745, 1e-5, 1e-5},
+      {"123", {1.0, -2.0, 0.4}, {1.0, 2.0, 0.4}, 0.00189, 0.0, 1e-5, 1e-12},
+      {"Toro 3", {1.0, 0.0, 1000.0}, {1.0, 0.0, 0.01}, 460.894, 19.5975, 1e-3, 1e-4},
+      {"Toro 4", {5.99924, 19.5975, 460.894}, {5.99242, -6.19633, 46.0950}, 1691.64, 8.68975,
+       1e-2, 5e-5},    // its states are tabulated to 6 digits
+      {"Toro 5", {1.0, -19.59745, 1000.0}, {1.0, -19.59745, 0.01}, 460.894, 1.0e-5, 1e-3, 1e-4},
+  };
+  for (const Case &c : cases) {
+    const RiemannResult r = riemann_exact(c.left, c.right, 1.4, 1e-10, 40);
+    check(r.converged && !r.vacuum, std::string("exact converges: ") + c.name, r.iterations, 40);
+    check_below(std::string("exact p*: ") + c.name, r.p - c.pstar, c.ptol);
+    check_below(std::string("exact u*: ") + c.name, r.u - c.ustar, c.utol);
+    check(r.iterations <= 8, std::string("exact iterations: ") + c.name, r.iterations, 8);
+  }
+  // the default tolerance 1e-6 still gives Sod to the tabulated digits
+  const RiemannResult sod = riemann_exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4, 1e-6, 40);
+  check_below("exact p* Sod at tol 1e-6", sod.p - 0.30313, 1e-5);
+  // the "123" double rarefaction: 1.894e-3 (a two-shock solver collapses to its floor)
+  const RiemannResult r123 = riemann_exact({1.0, -2.0, 0.4}, {1.0, 2.0, 0.4}, 1.4, 1e-10, 40);
+  check_below("exact p* 123 to 4 digits", r123.p / 0.001894 - 1.0, 3e-4);
+  check(!r123.floored, "123 not floored", r123.p, 0.0);
+
+  // vacuum: u_R - u_L >= 2 (c_L + c_R)/(gamma - 1) = 7.48 for these states
+  const RiemannResult vac = riemann_exact({1.0, -10.0, 0.4}, {1.0, 10.0, 0.4}, 1.4, 1e-6, 40);
+  check(vac.vacuum && vac.p == 0.0, "vacuum detected", vac.p, 0.0);
+  check_below("vacuum u* symmetric", vac.u, 1e-14);
+  // just short of vacuum: finite, positive, converged
+  const RiemannResult near = riemann_exact({1.0, -3.7, 0.4}, {1.0, 3.7, 0.4}, 1.4, 1e-8, 40);
+  check(near.converged && near.p > 0.0 && std::isfinite(near.u), "near vacuum", near.p, 0.0);
+
+  // an iteration cap that is too small is reported, the state stays finite and positive
+  const RiemannResult capped = riemann_exact({1.0, 0.0, 1000.0}, {1.0, 0.0, 0.01}, 1.4, 1e-14, 2);
+  check(!capped.converged && capped.p > 0.0 && std::isfinite(capped.u), "cap reported",
+        capped.iterations, 2);
+
+  // isothermal (gamma = 1): a symmetric collision u = +-1 of c = 1 gas has u* = 0 and
+  // 1 = (p* - p)/W with W = C sqrt(p*/p): p*/p = x solves sqrt(x) - 1/sqrt(x) = 1
+  const RiemannResult iso = riemann_exact({1.0, 1.0, 1.0}, {1.0, -1.0, 1.0}, 1.0, 1e-12, 40);
+  const double x = std::pow(0.5 * (1.0 + std::sqrt(5.0)), 2);
+  check_below("isothermal collision p*", iso.p - x, 1e-10);
+  check_below("isothermal collision u*", iso.u, 1e-12);
+  // isothermal double rarefaction: the closed form p* = p exp(-(u_R - u_L)/(2c))
+  const RiemannResult iso2 = riemann_exact({1.0, -0.5, 1.0}, {1.0, 0.5, 1.0}, 1.0, 1e-12, 40);
+  check_below("isothermal rarefaction p*", iso2.p - std::exp(-0.5), 1e-12);
+
+  std::printf("exact solver iterations at tol 1e-6: Sod %d; at 1e-10: 123 %d\n", sod.iterations,
+              r123.iterations);
+
+  // equation of state
+  check_below("ideal gas p", IdealGas::pressure(2.0, 1.5, 5.0 / 3.0) - 2.0, 1e-15);
+  check_below("ideal gas c", IdealGas::sound_speed(1.0, 0.6, 5.0 / 3.0) - 1.0, 1e-15);
+}
+
 int main()
 {
   // normalisation: the truncated Gaussian is renormalised to 1 exactly (quadrature error
@@ -105,6 +169,8 @@ int main()
   const Eigen::Matrix3d s2p = shear_stress(g2, trace_factor(true, 2), 2);
   check_below("sigma 2d plane flow of a 3d fluid", s2p(0, 0) - (0.6 - 2.0 / 3.0 * 0.2), 1e-15);
   check_below("sigma of a pure shear", shear_stress(Eigen::Matrix3d::Zero(), 2.0 / 3.0, 3).norm(), 1e-300);
+
+  riemann_tests();
 
   std::printf("%d passed, %d failed\n", passed, failed);
   return failed == 0 ? 0 : 1;

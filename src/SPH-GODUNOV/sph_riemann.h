@@ -1,0 +1,122 @@
+/* -*- c++ -*- -------------------------------------------------------------
+   SPH-GODUNOV: the Riemann solver for the pair axis of GSPH. Dependency free.
+
+   The left state is the neighbour j, the right state the host i; velocities
+   are the components along e_ij = (x_i - x_j)/|x_i - x_j|. The solver
+   return the star pressure and velocity and never a NaN or a negative p*
+   (for positive input densities and pressures).
+------------------------------------------------------------------------- */
+
+#ifndef SPH_GODUNOV_RIEMANN_H
+#define SPH_GODUNOV_RIEMANN_H
+
+#include <algorithm>
+#include <cmath>
+
+namespace SPHGodunov {
+
+/// density, velocity along the axis, pressure
+struct FluidState {
+  double rho, u, p;
+};
+
+struct RiemannResult {
+  double p, u;        // star pressure and velocity
+  int iterations;
+  bool converged;     // false: the iteration cap was reached (the last iterate is returned)
+  bool vacuum;        // the states separate fast enough to open a vacuum: p* = 0
+  bool floored;       // p* was held at the pressure floor
+};
+
+/// relative pressure floor: p* >= floor_fraction max(p_L, p_R)
+constexpr double RIEMANN_PRESSURE_FLOOR = 1.0e-12;
+
+namespace detail {
+
+  /// Lagrangian wave speed W and |dp/du*| Z of one side for a trial p* (van Leer 1997,
+  /// Cha & Whitworth 2003 eqs. A1-A4); shock for p* >= p_s, rarefaction below it.
+  /// gamma = 1 is the isothermal limit of both branches.
+  inline void wave(double pstar, const FluidState &s, double gamma, double &W, double &Z)
+  {
+    const double C = std::sqrt(gamma * s.p * s.rho);
+    const double x = pstar / s.p;
+    if (x >= 1.0) {
+      W = C * std::sqrt(1.0 + 0.5 * (gamma + 1.0) / gamma * (x - 1.0));
+      Z = 2.0 * W * W * W / (W * W + C * C);
+    } else if (1.0 - x < 1.0e-8) {
+      W = C;    // both branches meet at x = 1
+      Z = C;
+    } else if (gamma == 1.0) {
+      W = C * (1.0 - x) / -std::log(x);
+      Z = C * x;
+    } else {
+      const double a = 0.5 * (gamma - 1.0) / gamma;
+      W = C * a * (1.0 - x) / (1.0 - std::pow(x, a));
+      Z = C * std::pow(x, 1.0 - a);
+    }
+  }
+
+  inline double sound_speed(const FluidState &s, double gamma)
+  {
+    return std::sqrt(gamma * s.p / s.rho);
+  }
+
+}    // namespace detail
+
+/// Exact solver by Newton iteration on the Lagrangian wave curves (van Leer 1997): acoustic
+/// first guess, two-rarefaction guess when that is below both pressures, vacuum test first.
+inline RiemannResult riemann_exact(const FluidState &L, const FluidState &R, double gamma,
+                                   double tolerance, int max_iterations)
+{
+  const double floor = RIEMANN_PRESSURE_FLOOR * std::max(L.p, R.p);
+  const double cL = detail::sound_speed(L, gamma), cR = detail::sound_speed(R, gamma);
+
+  if (gamma > 1.0 && R.u - L.u >= 2.0 * (cL + cR) / (gamma - 1.0)) {
+    const double u = 0.5 * (L.u + 2.0 * cL / (gamma - 1.0) + R.u - 2.0 * cR / (gamma - 1.0));
+    return {0.0, u, 0, true, true, false};
+  }
+
+  const double CL = std::sqrt(gamma * L.p * L.rho), CR = std::sqrt(gamma * R.p * R.rho);
+  double p = (CR * L.p + CL * R.p - CL * CR * (R.u - L.u)) / (CL + CR);
+  if (p < std::min(L.p, R.p)) {
+    // both waves are rarefactions: this guess is then the exact solution
+    if (gamma == 1.0) {
+      p = std::exp((L.u - R.u + cL * std::log(L.p) + cR * std::log(R.p)) / (cL + cR));
+    } else {
+      const double a = 0.5 * (gamma - 1.0) / gamma;
+      p = std::pow((cL + cR - 0.5 * (gamma - 1.0) * (R.u - L.u)) /
+                       (cL / std::pow(L.p, a) + cR / std::pow(R.p, a)),
+                   1.0 / a);
+    }
+  }
+  p = std::max(p, floor);
+
+  RiemannResult result{p, 0.0, 0, false, false, false};
+  double WL, ZL, WR, ZR;
+  for (int k = 0; k < max_iterations; ++k) {
+    detail::wave(p, L, gamma, WL, ZL);
+    detail::wave(p, R, gamma, WR, ZR);
+    const double uL = L.u - (p - L.p) / WL;
+    const double uR = R.u + (p - R.p) / WR;
+    const double pnew = std::max(p - ZL * ZR * (uR - uL) / (ZL + ZR), floor);
+    result.iterations = k + 1;
+    const bool done = std::fabs(pnew - p) <= tolerance * pnew;
+    p = pnew;
+    if (done) {
+      result.converged = true;
+      break;
+    }
+  }
+  detail::wave(p, L, gamma, WL, ZL);
+  detail::wave(p, R, gamma, WR, ZR);
+  const double uL = L.u - (p - L.p) / WL;
+  const double uR = R.u + (p - R.p) / WR;
+  result.p = p;
+  result.u = (ZL * uL + ZR * uR) / (ZL + ZR);
+  result.floored = p <= floor;
+  return result;
+}
+
+}    // namespace SPHGodunov
+
+#endif
