@@ -13,7 +13,7 @@ from importlib import metadata
 __all__ = ["plugin_dir", "plugin_file", "lammps", "STYLES"]
 
 STYLES = {
-    "pair": ["sph/viscous/double-sum"],
+    "pair": ["godunov/sph", "sph/standard", "sph/viscous/double-sum"],
     "fix": ["sph/godunov", "sph/godunov/integrate", "sph/godunov/block"],
 }
 

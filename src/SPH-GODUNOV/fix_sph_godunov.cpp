@@ -42,8 +42,11 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kernel_(KernelKind::Gaussian), cutoff_(0.0), eta_(1.0),
     mutual_factor_(std::sqrt(2.0)), htol_(1.0e-6), hiter_max_(50), frozen_groupbit_(0),
     state_fix_id_(nullptr), index_rho_(-1), index_u_(-1), index_h_(-1), energy_rate_(nullptr),
-    velocity_gradient_(nullptr), gradient_requested_(false),
-    gradient_form_(GradientForm::Symmetric), nmax_(0), nmax_gradient_(0),
+    velocity_gradient_(nullptr), density_gradient_(nullptr), pressure_gradient_(nullptr),
+    pressure_(nullptr), sound_speed_(nullptr), gradient_requested_(false),
+    density_gradient_requested_(false), pressure_gradient_requested_(false),
+    gradient_form_(GradientForm::Symmetric), pressure_source_(nullptr), nmax_(0),
+    nmax_gradient_(0), nmax_hydro_(0),
     comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr),
     viscous_scale_local_(0.0), signal_scale_local_(0.0), last_iterations_(0)
 {
@@ -91,7 +94,7 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
   peratom_flag = 1;
   size_peratom_cols = 0;
   peratom_freq = 1;
-  comm_forward = GRADIENT_COMPONENTS;
+  comm_forward = GRADIENT_COMPONENTS + 6;
   comm_reverse = 1;
   dynamic_group_allow = 0;
 }
@@ -104,6 +107,10 @@ FixSPHGodunov::~FixSPHGodunov()
   delete[] state_fix_id_;
   memory->destroy(energy_rate_);
   memory->destroy(velocity_gradient_);
+  memory->destroy(density_gradient_);
+  memory->destroy(pressure_gradient_);
+  memory->destroy(pressure_);
+  memory->destroy(sound_speed_);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -180,6 +187,14 @@ void FixSPHGodunov::request_velocity_gradient(GradientForm form, const char *req
   gradient_form_ = form;
 }
 
+void FixSPHGodunov::set_pressure_source(PressureSource *source, const char *requester)
+{
+  if (pressure_source_ && pressure_source_ != source)
+    error->all(FLERR, "{}: another pair style already gives fix sph/godunov its equation of state",
+               requester);
+  pressure_source_ = source;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void FixSPHGodunov::init()
@@ -214,21 +229,46 @@ void FixSPHGodunov::pre_force(int)
 {
   grow_work_arrays();
   const int dim = domain->dimension;
+  const int nall = atom->nlocal + atom->nghost;
 
   SPHGodunov::with_kernel(kernel_, dim, [&](auto kernel) { compute_density(kernel); });
   comm_stage_ = CommStage::DensityAndSmoothing;
-  comm->forward_comm(this, 2);
+  comm->forward_comm(this, pressure_source_ ? 3 : 2);
 
-  if (gradient_requested_) {
-    SPHGodunov::with_kernel(kernel_, dim, [&](auto kernel) { compute_velocity_gradient(kernel); });
-    comm_stage_ = CommStage::VelocityGradient;
-    comm->forward_comm(this, GRADIENT_COMPONENTS);
+  if (pressure_source_)
+    pressure_source_->pressure_and_sound_speed(nall, density(), internal_energy(), pressure_,
+                                               sound_speed_);
+
+  if (gradient_requested_ || density_gradient_requested_ || pressure_gradient_requested_) {
+    if (pressure_gradient_requested_ && !pressure_source_)
+      error->all(FLERR, "Fix sph/godunov: a pressure gradient needs an equation of state");
+    SPHGodunov::with_kernel(kernel_, dim, [&](auto kernel) {
+      using K = decltype(kernel);
+      const int which = 4 * gradient_requested_ + 2 * density_gradient_requested_ +
+          pressure_gradient_requested_;
+      switch (which) {
+        case 1: compute_gradients<K, false, false, true>(kernel); break;
+        case 2: compute_gradients<K, false, true, false>(kernel); break;
+        case 3: compute_gradients<K, false, true, true>(kernel); break;
+        case 4: compute_gradients<K, true, false, false>(kernel); break;
+        case 5: compute_gradients<K, true, false, true>(kernel); break;
+        case 6: compute_gradients<K, true, true, false>(kernel); break;
+        default: compute_gradients<K, true, true, true>(kernel); break;
+      }
+    });
+    comm_stage_ = CommStage::Gradients;
+    comm->forward_comm(this, gradient_comm_size());
   }
 
-  const int nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; ++i) energy_rate_[i] = 0.0;
   viscous_scale_local_ = std::numeric_limits<double>::infinity();
   signal_scale_local_ = std::numeric_limits<double>::infinity();
+}
+
+int FixSPHGodunov::gradient_comm_size() const
+{
+  return GRADIENT_COMPONENTS * gradient_requested_ + 3 * density_gradient_requested_ +
+      3 * pressure_gradient_requested_;
 }
 
 /* ----------------------------------------------------------------------
@@ -342,17 +382,21 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
 }
 
 /* ----------------------------------------------------------------------
-   G_i^{ab} = sum_j (m_j/rho_j) (v_j^a - v_i^a) dW(x_i - x_j, h_i)/dx_i^b   eq. (15)
-   or without the - v_i^a term                                           eq. (16)
+   one pass for the gradients that were asked for, all with W(x_i - x_j, h_i):
+   G_i^{ab} = sum_j (m_j/rho_j) (v_j^a - v_i^a) dW/dx_i^b   eq. (15), eq. (16) without - v_i
+   grad rho_i = sum_j m_j grad_i W                         method-notes section 2
+   grad p_i = sum_j (m_j/rho_j) (p_j - p_i) grad_i W
 ------------------------------------------------------------------------- */
 
-template <class Kernel> void FixSPHGodunov::compute_velocity_gradient(const Kernel &kernel)
+template <class Kernel, bool VELOCITY, bool DENSITY, bool PRESSURE>
+void FixSPHGodunov::compute_gradients(const Kernel &kernel)
 {
   constexpr int DIM = Kernel::dimension;
   double **x = atom->x;
   double **v = atom->v;
   const double *rho = density();
   const double *h = smoothing_length();
+  const double *p = pressure_;
   const double symmetric = gradient_form_ == GradientForm::Symmetric ? 1.0 : 0.0;
 
   const int inum = list_->inum;
@@ -363,8 +407,10 @@ template <class Kernel> void FixSPHGodunov::compute_velocity_gradient(const Kern
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
     double g[GRADIENT_COMPONENTS] = {0.0};
+    double grho[3] = {0.0, 0.0, 0.0}, gp[3] = {0.0, 0.0, 0.0};
     double vi[3] = {0.0, 0.0, 0.0};
-    for (int a = 0; a < DIM; ++a) vi[a] = symmetric * v[i][a];
+    if (VELOCITY)
+      for (int a = 0; a < DIM; ++a) vi[a] = symmetric * v[i][a];
     const double hi = h[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -377,13 +423,24 @@ template <class Kernel> void FixSPHGodunov::compute_velocity_gradient(const Kern
       }
       const double f = kernel.gradient_factor(rsq, hi);
       if (f == 0.0) continue;
-      const double weight = particle_mass(j) / rho[j] * f;
-      for (int a = 0; a < DIM; ++a) {
-        const double dv = weight * (v[j][a] - vi[a]);
-        for (int b = 0; b < DIM; ++b) g[3 * a + b] += dv * del[b];
-      }
+      const double mj = particle_mass(j);
+      const double weight = mj / rho[j] * f;
+      if (VELOCITY)
+        for (int a = 0; a < DIM; ++a) {
+          const double dv = weight * (v[j][a] - vi[a]);
+          for (int b = 0; b < DIM; ++b) g[3 * a + b] += dv * del[b];
+        }
+      if (DENSITY)
+        for (int b = 0; b < DIM; ++b) grho[b] += mj * f * del[b];
+      if (PRESSURE)
+        for (int b = 0; b < DIM; ++b) gp[b] += weight * (p[j] - p[i]) * del[b];
     }
-    for (int c = 0; c < GRADIENT_COMPONENTS; ++c) velocity_gradient_[i][c] = g[c];
+    if (VELOCITY)
+      for (int c = 0; c < GRADIENT_COMPONENTS; ++c) velocity_gradient_[i][c] = g[c];
+    if (DENSITY)
+      for (int b = 0; b < 3; ++b) density_gradient_[i][b] = grho[b];
+    if (PRESSURE)
+      for (int b = 0; b < 3; ++b) pressure_gradient_[i][b] = gp[b];
   }
 }
 
@@ -396,11 +453,22 @@ void FixSPHGodunov::grow_work_arrays()
     memory->grow(energy_rate_, nmax_, "sphgodunov:energy_rate");
     vector_atom = energy_rate_;
   }
-  // the gradient costs memory only in runs whose pair styles asked for it
-  if (gradient_requested_ && atom->nmax > nmax_gradient_) {
+  // gradients and pressures cost memory only in runs whose pair styles asked for them
+  if ((gradient_requested_ || density_gradient_requested_ || pressure_gradient_requested_) &&
+      atom->nmax > nmax_gradient_) {
     nmax_gradient_ = atom->nmax;
-    memory->grow(velocity_gradient_, nmax_gradient_, GRADIENT_COMPONENTS,
-                 "sphgodunov:velocity_gradient");
+    if (gradient_requested_)
+      memory->grow(velocity_gradient_, nmax_gradient_, GRADIENT_COMPONENTS,
+                   "sphgodunov:velocity_gradient");
+    if (density_gradient_requested_)
+      memory->grow(density_gradient_, nmax_gradient_, 3, "sphgodunov:density_gradient");
+    if (pressure_gradient_requested_)
+      memory->grow(pressure_gradient_, nmax_gradient_, 3, "sphgodunov:pressure_gradient");
+  }
+  if (pressure_source_ && atom->nmax > nmax_hydro_) {
+    nmax_hydro_ = atom->nmax;
+    memory->grow(pressure_, nmax_hydro_, "sphgodunov:pressure");
+    memory->grow(sound_speed_, nmax_hydro_, "sphgodunov:sound_speed");
   }
 }
 
@@ -450,13 +518,22 @@ int FixSPHGodunov::pack_forward_comm(int n, int *list, double *buf, int, int *)
   if (comm_stage_ == CommStage::DensityAndSmoothing) {
     const double *rho = density();
     const double *h = smoothing_length();
+    const double *u = internal_energy();
     for (int k = 0; k < n; ++k) {
       buf[m++] = rho[list[k]];
       buf[m++] = h[list[k]];
+      if (pressure_source_) buf[m++] = u[list[k]];
     }
   } else {
-    for (int k = 0; k < n; ++k)
-      for (int c = 0; c < GRADIENT_COMPONENTS; ++c) buf[m++] = velocity_gradient_[list[k]][c];
+    for (int k = 0; k < n; ++k) {
+      const int i = list[k];
+      if (gradient_requested_)
+        for (int c = 0; c < GRADIENT_COMPONENTS; ++c) buf[m++] = velocity_gradient_[i][c];
+      if (density_gradient_requested_)
+        for (int c = 0; c < 3; ++c) buf[m++] = density_gradient_[i][c];
+      if (pressure_gradient_requested_)
+        for (int c = 0; c < 3; ++c) buf[m++] = pressure_gradient_[i][c];
+    }
   }
   return m;
 }
@@ -468,13 +545,21 @@ void FixSPHGodunov::unpack_forward_comm(int n, int first, double *buf)
   if (comm_stage_ == CommStage::DensityAndSmoothing) {
     double *rho = density();
     double *h = smoothing_length();
+    double *u = internal_energy();
     for (int i = first; i < last; ++i) {
       rho[i] = buf[m++];
       h[i] = buf[m++];
+      if (pressure_source_) u[i] = buf[m++];
     }
   } else {
-    for (int i = first; i < last; ++i)
-      for (int c = 0; c < GRADIENT_COMPONENTS; ++c) velocity_gradient_[i][c] = buf[m++];
+    for (int i = first; i < last; ++i) {
+      if (gradient_requested_)
+        for (int c = 0; c < GRADIENT_COMPONENTS; ++c) velocity_gradient_[i][c] = buf[m++];
+      if (density_gradient_requested_)
+        for (int c = 0; c < 3; ++c) density_gradient_[i][c] = buf[m++];
+      if (pressure_gradient_requested_)
+        for (int c = 0; c < 3; ++c) pressure_gradient_[i][c] = buf[m++];
+    }
   }
 }
 
@@ -493,5 +578,6 @@ void FixSPHGodunov::unpack_reverse_comm(int n, int *list, double *buf)
 
 double FixSPHGodunov::memory_usage()
 {
-  return ((double) nmax_ + (double) nmax_gradient_ * GRADIENT_COMPONENTS) * sizeof(double);
+  return ((double) nmax_ + (double) nmax_gradient_ * (GRADIENT_COMPONENTS + 6) +
+          2.0 * nmax_hydro_) * sizeof(double);
 }

@@ -27,6 +27,16 @@ class FixSPHGodunov : public Fix {
  public:
   enum class GradientForm { Symmetric, NonSymmetric };    // eqs. (15) and (16)
 
+  /// what a hydrodynamic pair style gives the hub: p and c of atoms 0..n-1 from rho and u
+  class PressureSource {
+   public:
+    virtual void pressure_and_sound_speed(int n, const double *rho, const double *u, double *p,
+                                          double *c) = 0;
+
+   protected:
+    ~PressureSource() = default;    // never deleted through this interface
+  };
+
   FixSPHGodunov(class LAMMPS *, int, char **);
   ~FixSPHGodunov() override;
   int setmask() override;
@@ -52,6 +62,10 @@ class FixSPHGodunov : public Fix {
   double *smoothing_length() const;  // h, owned and ghost atoms
   double *energy_rate() const { return energy_rate_; }    // de/dt (total-energy form), owned + ghost
   double **velocity_gradient() const { return velocity_gradient_; }    // [i][3a+b], owned + ghost
+  double **density_gradient() const { return density_gradient_; }      // [i][a], owned + ghost
+  double **pressure_gradient() const { return pressure_gradient_; }    // [i][a], owned + ghost
+  double *pressure() const { return pressure_; }          // owned + ghost, with a PressureSource
+  double *sound_speed() const { return sound_speed_; }    // owned + ghost, with a PressureSource
   double particle_mass(int i) const
   {
     return atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
@@ -63,6 +77,10 @@ class FixSPHGodunov : public Fix {
   double mutual_smoothing_factor() const { return mutual_factor_; }
 
   void request_velocity_gradient(GradientForm, const char *requester);
+  void request_density_gradient() { density_gradient_requested_ = true; }
+  void request_pressure_gradient() { pressure_gradient_requested_ = true; }
+  /// p and c every step, ghosts included, from this style's equation of state
+  void set_pressure_source(PressureSource *, const char *requester);
   /// particles of this group keep the density and smoothing length they were given
   void freeze_state(int groupbit_frozen) { frozen_groupbit_ |= groupbit_frozen; }
 
@@ -73,7 +91,7 @@ class FixSPHGodunov : public Fix {
   void stability_scales(double &viscous, double &signal) const;
 
  private:
-  enum class CommStage { DensityAndSmoothing, VelocityGradient };
+  enum class CommStage { DensityAndSmoothing, Gradients };
 
   SPHGodunov::KernelKind kernel_;
   double cutoff_;          // neighbour radius all kernel supports must fit into
@@ -87,10 +105,12 @@ class FixSPHGodunov : public Fix {
   int index_rho_, index_u_, index_h_;
 
   double *energy_rate_;
-  double **velocity_gradient_;
-  bool gradient_requested_;
+  double **velocity_gradient_, **density_gradient_, **pressure_gradient_;
+  double *pressure_, *sound_speed_;
+  bool gradient_requested_, density_gradient_requested_, pressure_gradient_requested_;
   GradientForm gradient_form_;
-  int nmax_, nmax_gradient_;
+  PressureSource *pressure_source_;
+  int nmax_, nmax_gradient_, nmax_hydro_;
   CommStage comm_stage_;
   class NeighList *list_;
 
@@ -100,7 +120,9 @@ class FixSPHGodunov : public Fix {
   void grow_work_arrays();
   void update_state();
   template <class Kernel> void compute_density(const Kernel &);
-  template <class Kernel> void compute_velocity_gradient(const Kernel &);
+  template <class Kernel, bool VELOCITY, bool DENSITY, bool PRESSURE>
+  void compute_gradients(const Kernel &);
+  int gradient_comm_size() const;
 };
 
 }    // namespace LAMMPS_NS

@@ -51,8 +51,9 @@ namespace detail {
       Z = C * x;
     } else {
       const double a = 0.5 * (gamma - 1.0) / gamma;
-      W = C * a * (1.0 - x) / (1.0 - std::pow(x, a));
-      Z = C * std::pow(x, 1.0 - a);
+      const double xa = std::pow(x, a);
+      W = C * a * (1.0 - x) / (1.0 - xa);
+      Z = C * x / xa;    // C x^(1-a)
     }
   }
 
@@ -91,15 +92,17 @@ inline RiemannResult riemann_exact(const FluidState &L, const FluidState &R, dou
   }
   p = std::max(p, floor);
 
+  // Newton steps; u* is formed with the wave speeds of the last step (an O(tolerance) change)
   RiemannResult result{p, 0.0, 0, false, false, false};
-  double WL, ZL, WR, ZR;
   for (int k = 0; k < max_iterations; ++k) {
+    double WL, ZL, WR, ZR;
     detail::wave(p, L, gamma, WL, ZL);
     detail::wave(p, R, gamma, WR, ZR);
     const double uL = L.u - (p - L.p) / WL;
     const double uR = R.u + (p - R.p) / WR;
     const double pnew = std::max(p - ZL * ZR * (uR - uL) / (ZL + ZR), floor);
     result.iterations = k + 1;
+    result.u = (ZL * uL + ZR * uR) / (ZL + ZR);
     const bool done = std::fabs(pnew - p) <= tolerance * pnew;
     p = pnew;
     if (done) {
@@ -107,12 +110,7 @@ inline RiemannResult riemann_exact(const FluidState &L, const FluidState &R, dou
       break;
     }
   }
-  detail::wave(p, L, gamma, WL, ZL);
-  detail::wave(p, R, gamma, WR, ZR);
-  const double uL = L.u - (p - L.p) / WL;
-  const double uR = R.u + (p - R.p) / WR;
   result.p = p;
-  result.u = (ZL * uL + ZR * uR) / (ZL + ZR);
   result.floored = p <= floor;
   return result;
 }

@@ -9,7 +9,7 @@
 
 namespace SPHGodunov {
 
-enum class VolumeInterpolation { Point, Linear };
+enum class VolumeInterpolation { Point, Linear, Cubic };
 
 /// Linear interpolation of V = 1/rho between the pair, integrated against a 1D Gaussian of
 /// variance h^2/4 centred on the midpoint: V^2 = D^2 + C^2 h^2/4 with C = (V_i - V_j)/Delta,
@@ -21,6 +21,22 @@ inline double volume_squared_linear(double vol_i, double vol_j, double delta, do
   return mean * mean + 0.25 * slope * slope * h * h;
 }
 
+/// Cubic Hermite interpolation of V matching V and V' = dV/ds at both ends (s along
+/// e_ij = (x_i - x_j)/Delta, 0 at the midpoint), integrated against the same Gaussian
+/// (moments h^2/4, 3h^4/16, 15h^6/64); falls back to linear where V'_i V'_j < 0.
+inline double volume_squared_cubic(double vol_i, double vol_j, double dvol_i, double dvol_j,
+                                   double delta, double h)
+{
+  if (dvol_i * dvol_j < 0.0 || delta <= 0.0) return volume_squared_linear(vol_i, vol_j, delta, h);
+  const double A = -2.0 * (vol_i - vol_j) / (delta * delta * delta) + (dvol_i + dvol_j) / (delta * delta);
+  const double B = (dvol_i - dvol_j) / (2.0 * delta);
+  const double C = 1.5 * (vol_i - vol_j) / delta - 0.25 * (dvol_i + dvol_j);
+  const double D = 0.5 * (vol_i + vol_j) - 0.125 * (dvol_i - dvol_j) * delta;
+  const double h2 = h * h;
+  return D * D + (C * C + 2.0 * B * D) * 0.25 * h2 + (B * B + 2.0 * A * C) * 0.1875 * h2 * h2 +
+      A * A * (15.0 / 64.0) * h2 * h2 * h2;
+}
+
 /// The two weights V^2_ij(h_i) and V^2_ij(h_j) of a pair.
 struct PairVolumes {
   double at_hi;
@@ -28,12 +44,18 @@ struct PairVolumes {
 };
 
 /// GPH (Cha & Whitworth 2003) treats the neighbours as point masses: V^2_ij(h_k) = 1/rho_k^2.
+/// drho_i, drho_j: slopes grad rho . e_ij, used by the cubic form only.
 inline PairVolumes pair_volumes(VolumeInterpolation kind, double rho_i, double rho_j, double delta,
-                                double h_i, double h_j)
+                                double h_i, double h_j, double drho_i = 0.0, double drho_j = 0.0)
 {
   const double vol_i = 1.0 / rho_i;
   const double vol_j = 1.0 / rho_j;
   if (kind == VolumeInterpolation::Point) return {vol_i * vol_i, vol_j * vol_j};
+  if (kind == VolumeInterpolation::Cubic) {
+    const double dvol_i = -drho_i * vol_i * vol_i, dvol_j = -drho_j * vol_j * vol_j;
+    return {volume_squared_cubic(vol_i, vol_j, dvol_i, dvol_j, delta, h_i),
+            volume_squared_cubic(vol_i, vol_j, dvol_i, dvol_j, delta, h_j)};
+  }
   return {volume_squared_linear(vol_i, vol_j, delta, h_i),
           volume_squared_linear(vol_i, vol_j, delta, h_j)};
 }

@@ -6,6 +6,8 @@
 #include "fix_sph_godunov.h"
 #include "fix_sph_godunov_block.h"
 #include "fix_sph_godunov_integrate.h"
+#include "pair_godunov_sph.h"
+#include "pair_sph_standard.h"
 #include "pair_sph_viscous_double_sum.h"
 
 using namespace LAMMPS_NS;
@@ -55,6 +57,11 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
                  &fix_creator<FixSPHGodunovIntegrate>);
   register_style(register_plugin, lmp, handle, "fix", "sph/godunov/block",
                  "SPH-GODUNOV moving boundary block", nullptr, &fix_creator<FixSPHGodunovBlock>);
+  register_style(register_plugin, lmp, handle, "pair", "godunov/sph",
+                 "SPH-GODUNOV Godunov SPH hydrodynamics", &pair_creator<PairGodunovSPH>, nullptr);
+  register_style(register_plugin, lmp, handle, "pair", "sph/standard",
+                 "SPH-GODUNOV standard SPH with artificial viscosity", &pair_creator<PairSPHStandard>,
+                 nullptr);
   register_style(register_plugin, lmp, handle, "pair", "sph/viscous/double-sum",
                  "SPH-GODUNOV double-summation shear viscosity", &pair_creator<PairSPHViscousDoubleSum>,
                  nullptr);

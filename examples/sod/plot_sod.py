@@ -1,0 +1,50 @@
+"""Density, velocity and pressure of in.sod runs against the exact Riemann solution.
+
+usage: python plot_sod.py out/sod_gsph2_200.dump [more dumps ...] [--t 0.15] [--png sod.png]
+"""
+
+import argparse
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from sphgodunov.couette import read_dump  # noqa: E402
+from sphgodunov.shocktube import SOD, l1_errors  # noqa: E402
+from sphgodunov.riemann import sample  # noqa: E402
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("dumps", nargs="+")
+    parser.add_argument("--t", type=float, default=0.15)
+    parser.add_argument("--png", default="sod.png")
+    args = parser.parse_args()
+
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    x_exact = np.linspace(-0.5, 0.5, 1001)
+    exact = sample(x_exact / args.t, SOD["left"], SOD["right"], SOD["gamma"])
+    for ax, values, name in zip(axes, exact, (r"$\rho$", r"$v_x$", r"$p$")):
+        ax.plot(x_exact, values, "k-", lw=1, label="exact")
+        ax.set_xlabel("x")
+        ax.set_ylabel(name)
+        ax.set_xlim(-0.5, 0.5)
+    for path in args.dumps:
+        d = read_dump(path)
+        label = os.path.basename(path)[len("sod_"):-len(".dump")]
+        p = (SOD["gamma"] - 1.0) * d["d_rho"] * d["d_u"]
+        for ax, values in zip(axes, (d["d_rho"], d["vx"], p)):
+            ax.plot(d["x"], values, ".", ms=2, label=label)
+        err = l1_errors(d, args.t)
+        print(f"{label}: L1 rho {err['rho']:.3e}  v {err['v']:.3e}  p {err['p']:.3e}")
+    axes[0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(args.png, dpi=130)
+    print(f"wrote {args.png}")
+
+
+if __name__ == "__main__":
+    main()

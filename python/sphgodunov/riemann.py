@@ -1,0 +1,82 @@
+"""Exact solution of the Riemann problem of an ideal gas (Toro 2009, ch. 4), independent of
+the C++ solver: used as the reference of the shock-tube examples and tests."""
+
+import numpy as np
+from scipy.optimize import brentq
+
+
+def _pressure_function(p, rho, pk, gamma):
+    """f_K(p) and the velocity change across the wave of side K (Toro eqs. 4.6-4.7)."""
+    c = np.sqrt(gamma * pk / rho)
+    if p > pk:
+        a = 2.0 / ((gamma + 1.0) * rho)
+        b = (gamma - 1.0) / (gamma + 1.0) * pk
+        return (p - pk) * np.sqrt(a / (p + b))
+    return 2.0 * c / (gamma - 1.0) * ((p / pk) ** ((gamma - 1.0) / (2.0 * gamma)) - 1.0)
+
+
+def star_state(left, right, gamma):
+    """(p*, u*) of left = (rho, u, p), right = (rho, u, p), by root bracketing."""
+    rl, ul, pl = left
+    rr, ur, pr = right
+
+    def f(p):
+        return _pressure_function(p, rl, pl, gamma) + _pressure_function(p, rr, pr, gamma) + ur - ul
+
+    pstar = brentq(f, 1e-14 * max(pl, pr), 1e3 * max(pl, pr), xtol=1e-14, rtol=1e-13)
+    ustar = 0.5 * (ul + ur) + 0.5 * (_pressure_function(pstar, rr, pr, gamma)
+                                     - _pressure_function(pstar, rl, pl, gamma))
+    return pstar, ustar
+
+
+def sample(xi, left, right, gamma):
+    """rho, u, p at the similarity coordinates xi = (x - x0)/t (Toro sec. 4.5)."""
+    rl, ul, pl = left
+    rr, ur, pr = right
+    pstar, ustar = star_state(left, right, gamma)
+    g = gamma
+    cl, cr = np.sqrt(g * pl / rl), np.sqrt(g * pr / rr)
+    xi = np.atleast_1d(np.asarray(xi, dtype=float))
+    rho, u, p = np.empty_like(xi), np.empty_like(xi), np.empty_like(xi)
+    for k, s in enumerate(xi):
+        if s <= ustar:   # left of the contact
+            if pstar > pl:   # left shock
+                speed = ul - cl * np.sqrt((g + 1) / (2 * g) * pstar / pl + (g - 1) / (2 * g))
+                if s <= speed:
+                    rho[k], u[k], p[k] = rl, ul, pl
+                else:
+                    rho[k] = rl * (pstar / pl + (g - 1) / (g + 1)) / ((g - 1) / (g + 1) * pstar / pl + 1)
+                    u[k], p[k] = ustar, pstar
+            else:   # left rarefaction
+                cstar = cl * (pstar / pl) ** ((g - 1) / (2 * g))
+                head, tail = ul - cl, ustar - cstar
+                if s <= head:
+                    rho[k], u[k], p[k] = rl, ul, pl
+                elif s >= tail:
+                    rho[k], u[k], p[k] = rl * (pstar / pl) ** (1 / g), ustar, pstar
+                else:
+                    factor = 2 / (g + 1) + (g - 1) / ((g + 1) * cl) * (ul - s)
+                    rho[k] = rl * factor ** (2 / (g - 1))
+                    u[k] = 2 / (g + 1) * (cl + (g - 1) / 2 * ul + s)
+                    p[k] = pl * factor ** (2 * g / (g - 1))
+        else:   # right of the contact
+            if pstar > pr:   # right shock
+                speed = ur + cr * np.sqrt((g + 1) / (2 * g) * pstar / pr + (g - 1) / (2 * g))
+                if s >= speed:
+                    rho[k], u[k], p[k] = rr, ur, pr
+                else:
+                    rho[k] = rr * (pstar / pr + (g - 1) / (g + 1)) / ((g - 1) / (g + 1) * pstar / pr + 1)
+                    u[k], p[k] = ustar, pstar
+            else:   # right rarefaction
+                cstar = cr * (pstar / pr) ** ((g - 1) / (2 * g))
+                head, tail = ur + cr, ustar + cstar
+                if s >= head:
+                    rho[k], u[k], p[k] = rr, ur, pr
+                elif s <= tail:
+                    rho[k], u[k], p[k] = rr * (pstar / pr) ** (1 / g), ustar, pstar
+                else:
+                    factor = 2 / (g + 1) - (g - 1) / ((g + 1) * cr) * (ur - s)
+                    rho[k] = rr * factor ** (2 / (g - 1))
+                    u[k] = 2 / (g + 1) * (-cr + (g - 1) / 2 * ur + s)
+                    p[k] = pr * factor ** (2 * g / (g - 1))
+    return rho, u, p

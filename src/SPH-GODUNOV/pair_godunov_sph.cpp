@@ -1,0 +1,321 @@
+// SPH-GODUNOV: pair_style godunov/sph (Cha & Wood eqs. 6-8; method-notes section 2).
+
+#include "pair_godunov_sph.h"
+
+#include "sph_kernel.h"
+#include "sph_riemann.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+using namespace LAMMPS_NS;
+using SPHGodunov::FluidState;
+using SPHGodunov::VolumeInterpolation;
+
+/* ---------------------------------------------------------------------- */
+
+PairGodunovSPH::PairGodunovSPH(LAMMPS *lmp) :
+    PairSPHHydroBase(lmp, "godunov/sph"), order_(2), pairwise_limiter_(false), volume_(VolumeInterpolation::Linear),
+    tolerance_(1.0e-6), max_iterations_(40), counts_{0.0, 0.0, 0.0, 0.0}
+{
+  nextra = NSAFEGUARDS;
+  pvector = new double[nextra];
+  for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
+}
+
+PairGodunovSPH::~PairGodunovSPH()
+{
+  delete[] pvector;
+}
+
+/* ----------------------------------------------------------------------
+   pair_style godunov/sph keyword value ...
+------------------------------------------------------------------------- */
+
+void PairGodunovSPH::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style godunov/sph " + key, error);
+    const std::string value = arg[iarg + 1];
+    if (key == "order") {
+      order_ = utils::inumeric(FLERR, value, false, lmp);
+      if (order_ != 1 && order_ != 2)
+        error->all(FLERR, "Pair style godunov/sph order must be 1 or 2, not {}", value);
+    } else if (key == "limiter") {
+      if (value == "inutsuka")
+        pairwise_limiter_ = false;
+      else if (value == "pairwise")
+        pairwise_limiter_ = true;
+      else
+        error->all(FLERR, "Pair style godunov/sph limiter must be inutsuka or pairwise, not {}",
+                   value);
+    } else if (key == "volume") {
+      if (value == "linear")
+        volume_ = VolumeInterpolation::Linear;
+      else if (value == "cubic")
+        volume_ = VolumeInterpolation::Cubic;
+      else if (value == "point")
+        volume_ = VolumeInterpolation::Point;
+      else
+        error->all(FLERR, "Pair style godunov/sph volume must be linear, cubic or point, not {}",
+                   value);
+    } else if (key == "tolerance") {
+      tolerance_ = utils::numeric(FLERR, value, false, lmp);
+      if (tolerance_ <= 0.0 || tolerance_ >= 0.1)
+        error->all(FLERR, "Pair style godunov/sph tolerance must be in (0, 0.1), not {}", value);
+    } else if (key == "iterations") {
+      max_iterations_ = utils::inumeric(FLERR, value, false, lmp);
+      if (max_iterations_ < 1)
+        error->all(FLERR, "Pair style godunov/sph iterations must be >= 1, not {}", value);
+    } else if (!parse_common_keyword(key, value)) {
+      error->all(FLERR, "Unknown pair style godunov/sph keyword: {}", key);
+    }
+    iarg += 2;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGodunovSPH::init_style()
+{
+  PairSPHHydroBase::init_style();
+  if (order_ == 2) {
+    hub_->request_velocity_gradient(FixSPHGodunov::GradientForm::Symmetric,
+                                    "Pair style godunov/sph");
+    hub_->request_density_gradient();
+    hub_->request_pressure_gradient();
+  }
+  if (volume_ == VolumeInterpolation::Cubic) hub_->request_density_gradient();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGodunovSPH::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  for (double &count : counts_) count = 0.0;
+  const bool energy = isothermal_cs_ == 0.0;
+  SPHGodunov::with_kernel(hub_->kernel(), domain->dimension, [&](auto kernel) {
+    using K = decltype(kernel);
+    if (order_ == 1) {
+      if (energy)
+        add_hydro_forces<K, false, true, false>(kernel);
+      else
+        add_hydro_forces<K, false, false, false>(kernel);
+    } else if (pairwise_limiter_) {
+      if (energy)
+        add_hydro_forces<K, true, true, true>(kernel);
+      else
+        add_hydro_forces<K, true, false, true>(kernel);
+    } else {
+      if (energy)
+        add_hydro_forces<K, true, true, false>(kernel);
+      else
+        add_hydro_forces<K, true, false, false>(kernel);
+    }
+  });
+  for (int k = 0; k < NSAFEGUARDS; k++) pvector[k] = counts_[k];
+}
+
+/* ----------------------------------------------------------------------
+   slope limiter of Iwasaki & Inutsuka (2011), method-notes section 2: with the
+   slope times the separation delta and the pair difference D = q_i - q_j,
+   delta_lim = sgn(D) min(2|D|, |delta|, 2|2 delta - D|) when all three share a sign, else 0
+------------------------------------------------------------------------- */
+
+static inline double limited_slope(double slope, double difference, double separation)
+{
+  const double delta = slope * separation;
+  const double third = 2.0 * delta - difference;
+  if (difference * delta <= 0.0 || difference * third <= 0.0) return 0.0;
+  const double magnitude =
+      std::min(std::min(2.0 * std::fabs(difference), std::fabs(delta)), 2.0 * std::fabs(third));
+  return std::copysign(magnitude, difference) / separation;
+}
+
+/* ----------------------------------------------------------------------
+   dv_i/dt = - sum_j m_j P*_ij [V2_ij(h_i) grad_i W(sqrt2 h_i) + V2_ij(h_j) grad_i W(sqrt2 h_j)]  (6)
+   de_i/dt = - sum_j m_j P*_ij v*_ij . [same bracket],  v*_ij = u*_ij e_ij                  (7)
+   (the integrator subtracts xdot*_i . a_i from de/dt). The bracket is B_ij (x_i - x_j) with a
+   scalar B_ij symmetric in i and j, so a half list visits each pair once.
+   Riemann problem on e_ij = (x_i - x_j)/|x_i - x_j|: j is the left state, i the right one.
+------------------------------------------------------------------------- */
+
+template <class Kernel, bool SECOND_ORDER, bool ENERGY, bool PAIRWISE>
+void PairGodunovSPH::add_hydro_forces(const Kernel &kernel)
+{
+  constexpr int DIM = Kernel::dimension;
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double *rho = hub_->density();
+  const double *h = hub_->smoothing_length();
+  const double *p = hub_->pressure();
+  const double *c = hub_->sound_speed();
+  double *dedt = hub_->energy_rate();
+  double **grad_v = hub_->velocity_gradient();
+  double **grad_rho = hub_->density_gradient();
+  double **grad_p = hub_->pressure_gradient();
+  const double s = hub_->mutual_smoothing_factor();
+  const double half_dt = 0.5 * update->dt;
+  const bool cubic = volume_ == VolumeInterpolation::Cubic;
+  const int *type = atom->type;
+  double signal_scale = std::numeric_limits<double>::infinity();
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const double mi = hub_->particle_mass(i);
+    const double hi = s * h[i];
+    double force_i[3] = {0.0, 0.0, 0.0};
+    double energy_rate_i = 0.0;
+
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      double del[3] = {0.0, 0.0, 0.0}, rsq = 0.0;
+      for (int b = 0; b < DIM; b++) {
+        del[b] = x[i][b] - x[j][b];
+        rsq += del[b] * del[b];
+      }
+      const double fi = kernel.gradient_factor(rsq, hi);
+      const double fj = kernel.gradient_factor(rsq, s * h[j]);
+      if (fi == 0.0 && fj == 0.0) continue;
+      const double r = std::sqrt(rsq);
+      double e[3] = {0.0, 0.0, 0.0};
+      for (int b = 0; b < DIM; b++) e[b] = del[b] / r;
+
+      double vR = 0.0, vL = 0.0;
+      for (int b = 0; b < DIM; b++) {
+        vR += v[i][b] * e[b];
+        vL += v[j][b] * e[b];
+      }
+      FluidState left{rho[j], vL, p[j]}, right{rho[i], vR, p[i]};
+      double slope_rho_i = 0.0, slope_rho_j = 0.0;
+      if (SECOND_ORDER || cubic)
+        for (int b = 0; b < DIM; b++) {
+          slope_rho_i += grad_rho[i][b] * e[b];
+          slope_rho_j += grad_rho[j][b] * e[b];
+        }
+
+      if (SECOND_ORDER) {
+        // slopes along the axis; monotonicity and shock detection of Inutsuka (2002)
+        double slope_p_i = 0.0, slope_p_j = 0.0, slope_v_i = 0.0, slope_v_j = 0.0;
+        for (int a = 0; a < DIM; a++) {
+          slope_p_i += grad_p[i][a] * e[a];
+          slope_p_j += grad_p[j][a] * e[a];
+          for (int b = 0; b < DIM; b++) {
+            slope_v_i += e[a] * grad_v[i][3 * a + b] * e[b];
+            slope_v_j += e[a] * grad_v[j][3 * a + b] * e[b];
+          }
+        }
+        if (PAIRWISE) {
+          // Iwasaki & Inutsuka (2011): each slope limited against the pair difference
+          slope_rho_i = limited_slope(slope_rho_i, rho[i] - rho[j], r);
+          slope_rho_j = limited_slope(slope_rho_j, rho[i] - rho[j], r);
+          slope_p_i = limited_slope(slope_p_i, p[i] - p[j], r);
+          slope_p_j = limited_slope(slope_p_j, p[i] - p[j], r);
+          slope_v_i = limited_slope(slope_v_i, vR - vL, r);
+          slope_v_j = limited_slope(slope_v_j, vR - vL, r);
+        } else if (slope_v_i * slope_v_j < 0.0) {
+          slope_v_i = slope_v_j = 0.0;
+        }
+        if (std::min(c[i], c[j]) >= 3.0 * (vL - vR)) {
+          // time-centred states at the interface s* = 0
+          const double to_left = 0.5 * r - c[j] * half_dt;
+          const double to_right = 0.5 * r - c[i] * half_dt;
+          const FluidState L2{rho[j] + slope_rho_j * to_left, vL + slope_v_j * to_left,
+                              p[j] + slope_p_j * to_left};
+          const FluidState R2{rho[i] - slope_rho_i * to_right, vR - slope_v_i * to_right,
+                              p[i] - slope_p_i * to_right};
+          if (L2.rho > 0.0 && L2.p > 0.0 && R2.rho > 0.0 && R2.p > 0.0) {
+            left = L2;
+            right = R2;
+          } else {
+            counts_[FIRST_ORDER] += 1.0;
+          }
+        } else {
+          counts_[FIRST_ORDER] += 1.0;
+        }
+      }
+
+      double pstar, ustar;
+      const double pmax = std::max(left.p, right.p);
+      if (!(pmax > 0.0)) {
+        pstar = 0.0;    // pressure-free gas on both sides
+        ustar = 0.5 * (vL + vR);
+        counts_[FLOORED] += 1.0;
+      } else {
+        const double floor = SPHGodunov::RIEMANN_PRESSURE_FLOOR * pmax;
+        left.p = std::max(left.p, floor);
+        right.p = std::max(right.p, floor);
+        const double gamma = isothermal_cs_ > 0.0 ? 1.0 : 0.5 * (gamma_[type[i]] + gamma_[type[j]]);
+        const SPHGodunov::RiemannResult star =
+            SPHGodunov::riemann_exact(left, right, gamma, tolerance_, max_iterations_);
+        pstar = star.p;
+        ustar = star.u;
+        if (!star.converged) counts_[NOT_CONVERGED] += 1.0;
+        if (star.vacuum) counts_[VACUUM] += 1.0;
+        if (star.floored) counts_[FLOORED] += 1.0;
+      }
+
+      const auto vol = SPHGodunov::pair_volumes(volume_, rho[i], rho[j], r, h[i], h[j],
+                                                slope_rho_i, slope_rho_j);
+      const double bracket = vol.at_hi * fi + vol.at_hj * fj;
+      const double mj = hub_->particle_mass(j);
+      const double fpair = mi * mj * pstar * bracket;    // f_i = - fpair (x_i - x_j)
+      for (int b = 0; b < DIM; b++) force_i[b] -= fpair * del[b];
+      const double work = pstar * ustar * bracket * r;    // v*_ij . bracket P*
+      if (ENERGY) energy_rate_i -= mj * work;
+      if (newton_pair || j < nlocal) {
+        for (int b = 0; b < DIM; b++) f[j][b] += fpair * del[b];
+        if (ENERGY) dedt[j] += mi * work;
+      }
+
+      // signal speed of the pair for the CFL limit
+      const double approach = std::min(0.0, vR - vL);
+      signal_scale = std::min(signal_scale, std::min(h[i], h[j]) / (c[i] + c[j] - approach));
+    }
+
+    for (int b = 0; b < DIM; b++) f[i][b] += force_i[b];
+    if (ENERGY) dedt[i] += energy_rate_i;
+  }
+  hub_->report_signal_timescale(signal_scale);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGodunovSPH::write_restart_settings(FILE *fp)
+{
+  int ints[3] = {order_, static_cast<int>(volume_), max_iterations_};
+  fwrite(ints, sizeof(int), 3, fp);
+  fwrite(&tolerance_, sizeof(double), 1, fp);
+}
+
+void PairGodunovSPH::read_restart_settings(FILE *fp)
+{
+  int ints[3];
+  if (comm->me == 0) {
+    utils::sfread(FLERR, ints, sizeof(int), 3, fp, nullptr, error);
+    utils::sfread(FLERR, &tolerance_, sizeof(double), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(ints, 3, MPI_INT, 0, world);
+  MPI_Bcast(&tolerance_, 1, MPI_DOUBLE, 0, world);
+  order_ = ints[0];
+  volume_ = static_cast<VolumeInterpolation>(ints[1]);
+  max_iterations_ = ints[2];
+}

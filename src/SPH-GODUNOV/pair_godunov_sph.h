@@ -1,0 +1,49 @@
+/* -*- c++ -*- -------------------------------------------------------------
+   SPH-GODUNOV: pair_style godunov/sph, the Godunov SPH hydrodynamics of
+   Inutsuka (2002) in the form of Cha & Wood eqs. (6)-(8): a Riemann problem
+   on the axis of every pair, first or second order.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(godunov/sph,PairGodunovSPH);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_GODUNOV_SPH_H
+#define LMP_PAIR_GODUNOV_SPH_H
+
+#include "pair_sph_hydro_base.h"
+#include "sph_volume.h"
+
+namespace LAMMPS_NS {
+
+class PairGodunovSPH : public PairSPHHydroBase {
+ public:
+  PairGodunovSPH(class LAMMPS *);
+  ~PairGodunovSPH() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void init_style() override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+
+ private:
+  // counters of the last force evaluation, global output through compute pair
+  enum Safeguard { NOT_CONVERGED, VACUUM, FLOORED, FIRST_ORDER, NSAFEGUARDS };
+
+  int order_;                            // 1: particle states, 2: reconstructed states
+  bool pairwise_limiter_;                // Iwasaki & Inutsuka (2011) instead of Inutsuka (2002)
+  SPHGodunov::VolumeInterpolation volume_;
+  double tolerance_;                     // relative tolerance of the Riemann iteration
+  int max_iterations_;
+  double counts_[NSAFEGUARDS];
+
+  template <class Kernel, bool SECOND_ORDER, bool ENERGY, bool PAIRWISE>
+  void add_hydro_forces(const Kernel &);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
