@@ -76,3 +76,11 @@ def run_lmp(args, nprocs=1, cwd=None, timeout=900):
         cmd = [mpirun(), "-np", str(nprocs)] + cmd
     result = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
     return result
+
+
+def by_position(dump, row_spacing):
+    """The dump's rows ordered by lattice row (y) and then x: atom IDs depend on how
+    create_atoms split the box among the ranks, positions do not."""
+    rows = np.floor(dump["y"] / row_spacing).astype(int)   # rows sit at half-integer multiples
+    order = np.lexsort((dump["x"], rows))
+    return {key: values[order] for key, values in dump.items()}

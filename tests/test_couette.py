@@ -6,7 +6,7 @@ import os
 import numpy as np
 import pytest
 
-from conftest import EXAMPLES, run_lmp
+from conftest import EXAMPLES, by_position, run_lmp
 from lammps import lammps
 from sphgodunov.couette import l2_error, profiles
 
@@ -66,8 +66,8 @@ def test_couette_is_independent_of_the_number_of_ranks(tmp_path, nprocs):
                          cwd=os.path.dirname(INPUT))
         assert result.returncode == 0, result.stdout[-2000:] + result.stderr[-2000:]
         assert f"on {ranks} procs" in result.stdout
-    serial = profiles(str(folders[1]))[0.05]
-    parallel = profiles(str(folders[nprocs]))[0.05]
+    serial = by_position(profiles(str(folders[1]))[0.05], 1.0 / 32)
+    parallel = by_position(profiles(str(folders[nprocs]))[0.05], 1.0 / 32)
     # measured: identical to the last bit on 2 and 3 ranks; allow round-off
     for column in ("x", "y", "vx", "vy", "d_rho", "d_h"):
         assert np.abs(serial[column] - parallel[column]).max() < 1e-13, column

@@ -1,0 +1,132 @@
+"""pair_style godunov/sph and sph/standard on the Sod shock tube (examples/sod/in.sod) against
+the exact Riemann solution, and the hard "123" problem through the particle code."""
+
+import os
+
+import numpy as np
+import pytest
+
+from conftest import EXAMPLES, by_position, run_lmp
+from lammps import lammps
+from sphgodunov.couette import read_dump
+from sphgodunov.shocktube import l1_errors
+
+INPUT = os.path.join(EXAMPLES, "sod", "in.sod")
+
+
+def run_sod(folder, n, scheme, extra=()):
+    """Run in.sod through the Python module; returns (dump columns, lammps thermo values)."""
+    args = ["-log", "none", "-screen", "none", "-nocite", "-var", "n", str(n), "-var", "scheme",
+            scheme, "-var", "out", str(folder)] + list(extra)
+    lmp = lammps(cmdargs=args)
+    try:
+        lmp.file(INPUT)
+        last = lmp.last_thermo()    # the thermo line of the last step of the run
+        thermo = {"time": last["Time"], "etot": last["v_etot"], "px": lmp.extract_variable("px"),
+                  "safeguards": ([last[f"c_safeguards[{k}]"] for k in range(1, 5)]
+                                 if scheme != "sph" else None)}
+    finally:
+        lmp.close()
+    return read_dump(os.path.join(folder, f"sod_{scheme}_{n}.dump")), thermo
+
+
+# L1 errors over |x| < 0.4 at t = 0.15, 50 and 100 particles per unit length (8 rows, h = 1.5 dx).
+# Measured:            rho          v            p
+#   gsph1  n =  50   3.814e-2    1.046e-1    4.367e-2
+#          n = 100   2.611e-2    6.316e-2    2.719e-2
+#   gsph2  n =  50   2.621e-2    9.521e-2    3.013e-2
+#          n = 100   1.694e-2    5.142e-2    1.888e-2
+#   sph    n =  50   2.050e-2    8.581e-2    3.312e-2
+#          n = 100   1.487e-2    6.198e-2    2.114e-2
+# thresholds 2% above.
+MEASURED = {
+    ("gsph1", 50): (3.814e-2, 1.046e-1, 4.367e-2), ("gsph1", 100): (2.611e-2, 6.316e-2, 2.719e-2),
+    ("gsph2", 50): (2.621e-2, 9.521e-2, 3.013e-2), ("gsph2", 100): (1.694e-2, 5.142e-2, 1.888e-2),
+    ("sph", 50): (2.050e-2, 8.581e-2, 3.312e-2), ("sph", 100): (1.487e-2, 6.198e-2, 2.114e-2),
+}
+
+
+@pytest.fixture(scope="module")
+def sod_runs(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("sod")
+    return {key: run_sod(folder, key[1], key[0]) for key in MEASURED}
+
+
+@pytest.mark.parametrize("key", sorted(MEASURED))
+def test_sod_l1_errors(sod_runs, key):
+    dump, thermo = sod_runs[key]
+    assert thermo["time"] == pytest.approx(0.15, abs=1e-12)
+    errors = l1_errors(dump, 0.15)
+    for name, measured in zip(("rho", "v", "p"), MEASURED[key]):
+        assert errors[name] < 1.02 * measured, (name, errors[name])
+
+
+@pytest.mark.parametrize("scheme", ["gsph1", "gsph2", "sph"])
+def test_sod_errors_fall_with_resolution(sod_runs, scheme):
+    coarse = l1_errors(sod_runs[(scheme, 50)][0], 0.15)
+    fine = l1_errors(sod_runs[(scheme, 100)][0], 0.15)
+    for name in ("rho", "v", "p"):
+        assert fine[name] < 0.8 * coarse[name], name   # measured ratios 0.57-0.93 ... see table
+
+
+def test_second_order_beats_first_order(sod_runs):
+    for n in (50, 100):
+        first = l1_errors(sod_runs[("gsph1", n)][0], 0.15)
+        second = l1_errors(sod_runs[("gsph2", n)][0], 0.15)
+        assert all(second[k] < first[k] for k in ("rho", "v", "p"))
+
+
+@pytest.mark.parametrize("key", [("gsph2", 100), ("gsph1", 100), ("sph", 100)])
+def test_adiabatic_run_conserves_energy_and_momentum(sod_runs, key):
+    dump, thermo = sod_runs[key]
+    # total energy ke + sum m u starts at 0.22166892 (the initial pressures over (gamma-1)):
+    # measured drift below 1e-15 relative over the 150-214 steps; momentum sum m v_x stays
+    # 0 (the periodic tube and its mirror) to 1e-16
+    assert thermo["etot"] == pytest.approx(0.22166892, rel=1e-7)
+    assert abs(thermo["px"]) < 1e-13
+    assert np.abs(dump["vy"]).max() < 1e-8   # measured 4e-10 (gsph2), 7e-15 (gsph1), 4e-14 (sph)
+
+
+def test_sod_safeguards_stay_quiet(sod_runs):
+    _, thermo = sod_runs[("gsph2", 100)]
+    not_converged, vacuum, floored, first_order = thermo["safeguards"]
+    assert not_converged == 0 and vacuum == 0 and floored == 0
+    assert first_order >= 0
+
+
+def test_123_problem_stays_physical(tmp_path):
+    """Toro's "123" double rarefaction: finite, positive density and pressure everywhere."""
+    dump, thermo = run_sod(tmp_path, 50, "gsph2", ["-var", "hgrow", "4", "-var", "one", "12000",
+                                                   "-var", "rhoL", "1", "-var", "pL", "0.4",
+                                                   "-var", "vL", "-2", "-var", "rhoR", "1",
+                                                   "-var", "pR", "0.4", "-var", "vR", "2"])
+    pressure = 0.4 * dump["d_rho"] * dump["d_u"]
+    assert np.all(np.isfinite(dump["vx"])) and np.all(np.isfinite(pressure))
+    # measured: rho >= 0.2588, p >= 0.0782 (the exact centre has rho 0.0219, p 0.0019, which
+    # the kernel cannot resolve at this resolution); energy to 1e-15
+    assert dump["d_rho"].min() > 0.25 and pressure.min() > 0.07
+    assert thermo["etot"] == pytest.approx(0.95997328, rel=1e-7)
+    not_converged, vacuum, floored, first_order = thermo["safeguards"]
+    # measured in the last step: no failure of the solver; 10432 pairs fell back to first order
+    # (the colliding mirror tube at x = +-1 triggers the shock detector)
+    assert not_converged == 0 and vacuum == 0 and floored == 0
+    assert first_order > 0
+
+
+@pytest.mark.mpi
+@pytest.mark.parametrize("nprocs", [2, 3])
+def test_sod_is_independent_of_the_number_of_ranks(tmp_path, nprocs):
+    dumps = {}
+    for ranks in (1, nprocs):
+        out = tmp_path / f"np{ranks}"
+        result = run_lmp(["-in", INPUT, "-log", "none", "-nocite", "-var", "n", "50",
+                          "-var", "scheme", "gsph2", "-var", "out", str(out)], nprocs=ranks,
+                         cwd=os.path.dirname(INPUT))
+        assert result.returncode == 0, result.stdout[-2000:]
+        dumps[ranks] = by_position(read_dump(str(out / "sod_gsph2_50.dump")), 1.0 / 50)
+    # The neighbour order, hence the round-off, differs between decompositions, and a shock tube
+    # amplifies round-off: the serial run itself breaks the exact y symmetry by 4e-10 in v_y.
+    # Measured largest differences: 4.0e-8 (u, 2 ranks), 3.1e-8 (u, 3 ranks), x 2.1e-9; they do
+    # not come from the Riemann tolerance (the same with 1e-13).
+    for column in ("x", "vx", "d_rho", "d_u"):
+        assert np.abs(dumps[1][column] - dumps[nprocs][column]).max() < 1e-7, column
