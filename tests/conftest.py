@@ -23,11 +23,11 @@ def lmp():
     instance.close()
 
 
-def periodic_lattice(lmp, n, *, eta=1.0, kernel="gaussian", mutual=True, dims=2):
+def periodic_lattice(lmp, n, *, eta=1.0, kernel="gaussian", mutual=True, dims=2, margin=1.02):
     """n^d particles at the cell centres of a periodic unit box, rho = 1, fix sph/godunov."""
     dx = 1.0 / n
     support = 3.0 if kernel == "gaussian" else 2.0
-    rc = support * (np.sqrt(2.0) if mutual else 1.0) * eta * dx * 1.02
+    rc = support * (np.sqrt(2.0) if mutual else 1.0) * eta * dx * margin
     lmp.commands_string(f"""
         units lj
         dimension {dims}

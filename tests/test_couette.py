@@ -13,9 +13,9 @@ from sphgodunov.couette import l2_error, profiles
 INPUT = os.path.join(EXAMPLES, "couette", "in.couette")
 
 
-def run_couette(folder, n, nu, times):
+def run_couette(folder, n, nu, times, hydro=False):
     """Run in.couette to the given times (units of t_nu); returns {t: profile}."""
-    args = ["-log", "none", "-screen", "none", "-nocite",
+    args = ["-log", "none", "-screen", "none", "-nocite", "-var", "hydro", "yes" if hydro else "no",
             "-var", "n", str(n), "-var", "nu", str(nu), "-var", "tend", str(max(times)),
             "-var", "out", str(folder), "-var", "tout"] + [str(t) for t in times]
     instance = lammps(cmdargs=args)
@@ -42,6 +42,21 @@ def test_couette_profile_matches_eq26(tmp_path, nu, thresholds):
         assert len(profile["vx"]) == 32 * 32
         assert np.all(np.isfinite(profile["vx"]))
         assert l2_error(profile, t, nu) < threshold, t
+
+
+# Given full hydrodynamics as well (pair_style hybrid/overlay godunov/sph order 2 +
+# sph/viscous/double-sum, gamma = 5/3, p = rho/gamma), the profile agrees with eq. (26) about as
+# well as with viscosity only (Fig. 2). Measured:
+#   nu = 1.0: 2.971e-3 at 0.05 t_nu, 2.164e-3 at 0.15 t_nu (viscosity only: 3.025e-3, 2.165e-3)
+#   nu = 0.1: 3.121e-3 at 0.05 t_nu, 3.365e-3 at 0.15 t_nu (viscosity only: 3.081e-3, 2.230e-3;
+#             the density varies by 0.4% and v_y reaches 8e-4 v0 through the sound waves)
+@pytest.mark.parametrize("nu, thresholds", [(1.0, {0.05: 3.03e-3, 0.15: 2.21e-3}),
+                                            (0.1, {0.05: 3.19e-3, 0.15: 3.43e-3})])
+def test_couette_with_hydrodynamics(tmp_path, nu, thresholds):
+    result = run_couette(tmp_path, 32, nu, sorted(thresholds), hydro=True)
+    for t, threshold in thresholds.items():
+        assert l2_error(result[t], t, nu) < threshold, t
+        assert np.abs(result[t]["d_rho"] - 1.0).max() < 5e-3   # measured 4.3e-3 (nu = 0.1)
 
 
 def test_couette_error_falls_with_resolution(tmp_path):

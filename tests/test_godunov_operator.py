@@ -1,0 +1,87 @@
+"""pair_style godunov/sph and sph/standard without time integration: a uniform state feels no
+force, momentum and energy rates cancel pair by pair, the isothermal option, GPH, bad input."""
+
+import numpy as np
+import pytest
+
+from conftest import energy_rate, per_atom, periodic_lattice
+
+
+def uniform_state(lmp, pair, n=24, velocity=(0.0, 0.0), disorder=0.0, coeff="* * 1.4"):
+    dx = periodic_lattice(lmp, n, eta=1.2)
+    if disorder:
+        lmp.command(f"displace_atoms all random {disorder * dx} {disorder * dx} 0 4471 units box")
+    lmp.commands_string(f"""
+        set group all d_u 2.5
+        pair_style {pair}
+        pair_coeff {coeff}
+        velocity all set {velocity[0]} {velocity[1]} 0 units box
+        run 0
+    """)
+    mass = dx * dx
+    return per_atom(lmp, "f") / mass, energy_rate(lmp) * mass
+
+
+@pytest.mark.parametrize("pair", ["godunov/sph order 1", "godunov/sph order 2",
+                                  "godunov/sph order 2 volume cubic", "godunov/sph volume point",
+                                  "sph/standard", "godunov/sph isothermal 1.0"])
+def test_uniform_state_feels_no_force(lmp, pair):
+    coeff = "* *" if "isothermal" in pair else "* * 1.4"
+    accel, _ = uniform_state(lmp, pair, velocity=(0.3, -0.2), coeff=coeff)
+    # measured 2.8e-14 to 3.2e-14 (GSPH variants), 6.5e-14 (sph/standard), against a pressure
+    # scale p/(rho dx) = 24: round-off on the lattice
+    assert np.abs(accel).max() < 1e-12
+
+
+@pytest.mark.parametrize("pair", ["godunov/sph order 1", "godunov/sph order 2", "sph/standard"])
+def test_pair_terms_cancel_on_disordered_particles(lmp, pair):
+    # Given a disordered, moving particle set, sum_i m_i a_i = 0 and sum_i m_i de_i/dt = 0
+    # (momentum and energy exchanged pair by pair): measured at most 1.4e-16 relative to sum |.|
+    lmp.command("variable vx atom 0.2*sin(2*PI*y)")
+    dx = periodic_lattice(lmp, 16, eta=1.2, margin=1.3)
+    lmp.commands_string(f"""
+        displace_atoms all random {0.2 * dx} {0.2 * dx} 0 4471 units box
+        velocity all set v_vx 0.1 0 units box
+        set group all d_u 2.5
+        pair_style {pair}
+        pair_coeff * * 1.4
+        run 0
+    """)
+    force = per_atom(lmp, "f")
+    mass_dedt = energy_rate(lmp) * dx * dx
+    assert np.abs(force.sum(axis=0)).max() / np.abs(force).sum() < 1e-14
+    assert abs(mass_dedt.sum()) / np.abs(mass_dedt).sum() < 1e-14
+    assert np.abs(force).max() > 0.0
+
+
+def test_isothermal_option_skips_the_energy_equation(lmp):
+    lmp.command("variable vx atom 0.2*sin(2*PI*y)")
+    dx = periodic_lattice(lmp, 16, eta=1.2, margin=1.3)
+    lmp.commands_string(f"""
+        displace_atoms all random {0.2 * dx} {0.2 * dx} 0 4471 units box
+        velocity all set v_vx 0.1 0 units box
+        pair_style godunov/sph isothermal 0.5
+        pair_coeff * *
+        run 0
+    """)
+    assert np.abs(energy_rate(lmp)).max() == 0.0
+    assert np.abs(per_atom(lmp, "f")).max() > 0.0
+
+
+@pytest.mark.parametrize("commands, message", [
+    ("pair_style godunov/sph order 3", "order must be 1 or 2, not 3"),
+    ("pair_style godunov/sph volume quartic", "volume must be linear, cubic or point, not quartic"),
+    ("pair_style godunov/sph limiter none", "limiter must be inutsuka or pairwise, not none"),
+    ("pair_style godunov/sph tolerance 0.5", "tolerance must be in (0, 0.1), not 0.5"),
+    ("pair_style godunov/sph iterations 0", "iterations must be >= 1, not 0"),
+    ("pair_style godunov/sph isothermal -1", "isothermal sound speed must be > 0, not -1"),
+    ("pair_style godunov/sph\npair_coeff * * 0.9", "gamma must be > 1, not 0.9"),
+    ("pair_style godunov/sph\npair_coeff * *", "takes I J gamma, got 2 arguments"),
+    ("pair_style sph/standard alpha -1", "alpha must be >= 0, not -1"),
+    ("pair_style sph/standard gamma 1.4", "Unknown pair style sph/standard keyword: gamma"),
+])
+def test_bad_arguments(lmp, commands, message):
+    periodic_lattice(lmp, 8)
+    with pytest.raises(Exception) as caught:
+        lmp.commands_string(commands)
+    assert message in str(caught.value), str(caught.value)
