@@ -38,6 +38,8 @@ SLOTS = {
     "fix_sph_godunov_block": "fix blocks walls sph/godunov/block",
     "fix_sph_godunov_integrate": "fix integrate fluid sph/godunov/integrate",
 }
+# the hydrodynamic pair pages take the place of the pair line
+PAIR_PAGES = ("pair_godunov_sph", "pair_sph_standard")
 ORDER = ["fix_sph_godunov", "pair_sph_viscous_double_sum", "fix_sph_godunov_block",
          "fix_sph_godunov_integrate"]
 
@@ -55,13 +57,14 @@ CASES = [(os.path.basename(p)[:-4], ex) for p in PAGES for ex in examples(p)]
 
 
 def test_every_style_has_a_page():
-    assert sorted(SLOTS) == sorted(os.path.basename(p)[:-4] for p in PAGES)
+    assert sorted(list(SLOTS) + list(PAIR_PAGES)) == sorted(os.path.basename(p)[:-4] for p in PAGES)
 
 
 @pytest.mark.parametrize("page, example", CASES, ids=[f"{p}:{i}" for i, (p, _) in enumerate(CASES)])
 def test_doc_example_runs(page, example):
-    script = SETUP + "\n".join(example if name == page else SLOTS[name] for name in ORDER)
-    script += "\nset group walls d_rho 1.0\nrun 3\n"
+    slot = "pair_sph_viscous_double_sum" if page in PAIR_PAGES else page
+    script = SETUP + "\n".join(example if name == slot else SLOTS[name] for name in ORDER)
+    script += "\nset group all d_u 2.5\nset group walls d_rho 1.0\nrun 3\n"
     lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     try:
         lmp.commands_string(script)
