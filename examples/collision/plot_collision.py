@@ -1,0 +1,52 @@
+"""Density and velocity of in.collision runs against the exact Riemann solution (two shocks
+moving out of the contact plane at x = 0).
+
+usage: python plot_collision.py out/collision_gsph2_100.dump [more ...] [--t 0.2] [--mach 10]
+"""
+
+import argparse
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from sphgodunov.couette import read_dump  # noqa: E402
+from sphgodunov.riemann import sample  # noqa: E402
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("dumps", nargs="+")
+    parser.add_argument("--t", type=float, default=0.2)
+    parser.add_argument("--mach", type=float, default=10.0)
+    parser.add_argument("--png", default="collision.png")
+    args = parser.parse_args()
+    gamma = 5.0 / 3.0
+    p0 = (1.0 / args.mach) ** 2 / gamma
+    x = np.linspace(-0.3, 0.3, 1201)
+    rho, v, _ = sample(x / args.t, (1.0, 1.0, p0), (1.0, -1.0, p0), gamma)
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    axes[0].plot(x, rho, "k-", lw=1, label="exact")
+    axes[1].plot(x, v, "k-", lw=1)
+    for path in args.dumps:
+        d = read_dump(path)
+        label = os.path.basename(path)[len("collision_"):-len(".dump")]
+        axes[0].plot(d["x"], d["d_rho"], ".", ms=2, label=label)
+        axes[1].plot(d["x"], d["vx"], ".", ms=2)
+        left, right = d["type"] == 1, d["type"] == 2
+        print(f"{label}: penetration of x = 0: {max(d['x'][left].max(), -d['x'][right].min()):.3e}")
+    for ax, name in zip(axes, (r"$\rho$", r"$v_x$")):
+        ax.set_xlabel("x")
+        ax.set_ylabel(name)
+        ax.set_xlim(-0.3, 0.3)
+    axes[0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(args.png, dpi=130)
+    print(f"wrote {args.png}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,56 @@
+"""Contact discontinuity with density contrast 4 in pressure balance (examples/contact):
+the pressure blip and the spurious velocities of GSPH against standard SPH."""
+
+import os
+
+import pytest
+
+from conftest import EXAMPLES
+from lammps import lammps
+
+INPUT = os.path.join(EXAMPLES, "contact", "in.contact")
+
+
+@pytest.fixture(scope="module")
+def contacts(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("contact")
+    result = {}
+    for scheme in ("gsph2", "gsph1", "sph"):
+        lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite", "-var", "scheme",
+                              scheme, "-var", "out", str(folder)])
+        try:
+            lmp.file(INPUT)
+            result[scheme] = lmp.last_thermo()
+        finally:
+            lmp.close()
+    return result
+
+
+# Measured at n = 32, t = 0.5 (about 0.65 sound crossings of the light layer):
+#            pressure blip max|p - 1|   kinetic energy   max speed
+#   gsph2    3.95e-2                    1.805e-4         2.83e-2
+#   gsph1    3.40e-2                    1.231e-4         2.12e-2
+#   sph      1.634e-1                   3.198e-4         2.49e-2
+# GSPH's blip is 4x smaller and its kinetic energy (rms spurious velocity) smaller; the largest
+# single speed of second-order GSPH is 14% above standard SPH's.
+def blip(last):
+    return max(last["c_pmax"] - 1.0, 1.0 - last["c_pmin"])
+
+
+def test_gsph_pressure_blip_is_smaller(contacts):
+    assert blip(contacts["gsph2"]) < 0.0403
+    assert blip(contacts["gsph1"]) < 0.0347
+    assert blip(contacts["sph"]) > 0.160
+    assert blip(contacts["gsph2"]) < 0.3 * blip(contacts["sph"])
+
+
+def test_gsph_spurious_kinetic_energy_is_smaller(contacts):
+    assert contacts["gsph2"]["KinEng"] < 1.84e-4
+    assert contacts["gsph1"]["KinEng"] < 1.26e-4
+    assert contacts["gsph2"]["KinEng"] < 0.6 * contacts["sph"]["KinEng"]
+    assert contacts["gsph2"]["c_vmax"] < 2.9e-2 and contacts["sph"]["c_vmax"] < 2.55e-2
+
+
+def test_contact_conserves_energy(contacts):
+    for last in contacts.values():
+        assert last["v_etot"] == pytest.approx(1.4825001, rel=1e-7)
