@@ -30,7 +30,7 @@ def contacts(tmp_path_factory):
 #            pressure blip max|p - 1|   kinetic energy   max speed
 #   gsph2    3.95e-2                    1.805e-4         2.83e-2
 #   gsph1    3.40e-2                    1.231e-4         2.12e-2
-#   sph      1.634e-1                   3.198e-4         2.49e-2
+#   sph      1.677e-1                   3.198e-4         2.49e-2
 # GSPH's blip is 4x smaller and its kinetic energy (rms spurious velocity) smaller; the largest
 # single speed of second-order GSPH is 14% above standard SPH's.
 def blip(last):
