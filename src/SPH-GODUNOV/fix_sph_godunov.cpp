@@ -336,7 +336,10 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
       }
       return sum;
     };
-    auto target = [&](double rr) { return eta_ * std::pow(mi / rr, inv_dim); };
+    auto target = [&](double rr) {
+      const double volume = mi / rr;
+      return eta_ * (dim == 2 ? std::sqrt(volume) : dim == 3 ? std::cbrt(volume) : volume);
+    };
 
     double hh = h[i] > 0.0 ? std::min(h[i], hmax) : 0.5 * hmax;
     double rr = density_at(hh);

@@ -77,8 +77,15 @@ inline RiemannResult riemann_exact(const FluidState &L, const FluidState &R, dou
     return {0.0, u, 0, true, true, false};
   }
 
-  const double CL = std::sqrt(gamma * L.p * L.rho), CR = std::sqrt(gamma * R.p * R.rho);
+  const double CL = L.rho * cL, CR = R.rho * cR;    // Lagrangian sound speeds sqrt(gamma p rho)
   double p = (CR * L.p + CL * R.p - CL * CR * (R.u - L.u)) / (CL + CR);
+
+  // weak jumps: the acoustic (linearised) solution differs from the exact one by O(jump^2),
+  // below the tolerance when the relative jump is below its square root
+  const double jump = std::max(std::fabs(R.p - L.p) / std::max(L.p, R.p),
+                               std::fabs(R.u - L.u) / std::min(cL, cR));
+  if (jump * jump < tolerance && p > floor)
+    return {p, (CL * L.u + CR * R.u + L.p - R.p) / (CL + CR), 0, true, false, false};
   if (p < std::min(L.p, R.p)) {
     // both waves are rarefactions: this guess is then the exact solution
     if (gamma == 1.0) {

@@ -89,6 +89,15 @@ static void riemann_tests()
   check_below("exact p* 123 to 4 digits", r123.p / 0.001894 - 1.0, 3e-4);
   check(!r123.floored, "123 not floored", r123.p, 0.0);
 
+  // weak jumps take the acoustic solution: within the tolerance of the iterated one
+  const FluidState weak_l{1.0, 0.0, 1.0}, weak_r{1.0003, 0.0002, 1.0004};
+  const RiemannResult acoustic = riemann_exact(weak_l, weak_r, 1.4, 1e-6, 40);
+  const RiemannResult iterated = riemann_exact(weak_l, weak_r, 1.4, 1e-14, 40);
+  check(acoustic.iterations == 0 && acoustic.converged, "weak jump is acoustic", acoustic.iterations, 0);
+  check(iterated.iterations > 0, "tight tolerance iterates", iterated.iterations, 1);
+  check_below("weak jump p* within tolerance", acoustic.p / iterated.p - 1.0, 1e-6);
+  check_below("weak jump u* within tolerance", acoustic.u - iterated.u, 1e-6);
+
   // vacuum: u_R - u_L >= 2 (c_L + c_R)/(gamma - 1) = 7.48 for these states
   const RiemannResult vac = riemann_exact({1.0, -10.0, 0.4}, {1.0, 10.0, 0.4}, 1.4, 1e-6, 40);
   check(vac.vacuum && vac.p == 0.0, "vacuum detected", vac.p, 0.0);
