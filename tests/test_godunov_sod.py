@@ -9,7 +9,7 @@ import pytest
 from conftest import EXAMPLES, by_position, run_lmp
 from lammps import lammps
 from sphgodunov.couette import read_dump
-from sphgodunov.shocktube import l1_errors
+from sphgodunov.shocktube import from_lammps_sph, l1_errors
 
 INPUT = os.path.join(EXAMPLES, "sod", "in.sod")
 
@@ -130,3 +130,22 @@ def test_sod_is_independent_of_the_number_of_ranks(tmp_path, nprocs):
     # not come from the Riemann tolerance (the same with 1e-13).
     for column in ("x", "vx", "d_rho", "d_u"):
         assert np.abs(dumps[1][column] - dumps[nprocs][column]).max() < 1e-7, column
+
+
+def test_lammps_sph_package_on_the_same_tube(tmp_path):
+    """The same tube with LAMMPS's own SPH package (Lucy kernel of support 4.5 dx, continuity
+    density refreshed by sph/rhosum every step, alpha = 1), for the comparison in the docs.
+    Measured L1 (rho, v, p): n = 50: 2.472e-2, 7.970e-2, 3.134e-2; n = 100: 1.442e-2,
+    4.352e-2, 1.679e-2 (SPH-GODUNOV gsph2 at n = 100: 1.694e-2, 5.142e-2, 1.888e-2)."""
+    measured = {50: (2.472e-2, 7.970e-2, 3.134e-2), 100: (1.442e-2, 4.352e-2, 1.679e-2)}
+    for n, values in measured.items():
+        lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite", "-var", "n", str(n),
+                              "-var", "out", str(tmp_path)])
+        try:
+            lmp.file(os.path.join(EXAMPLES, "sod", "in.sod.lammps-sph"))
+        finally:
+            lmp.close()
+        dump = from_lammps_sph(read_dump(str(tmp_path / f"sod_lammps-sph_{n}.dump")))
+        errors = l1_errors(dump, 0.15)
+        for name, value in zip(("rho", "v", "p"), values):
+            assert errors[name] < 1.02 * value, (n, name, errors[name])

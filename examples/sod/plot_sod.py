@@ -13,7 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from sphgodunov.couette import read_dump  # noqa: E402
-from sphgodunov.shocktube import SOD, l1_errors  # noqa: E402
+from sphgodunov.shocktube import SOD, from_lammps_sph, l1_errors  # noqa: E402
 from sphgodunov.riemann import sample  # noqa: E402
 
 
@@ -34,6 +34,8 @@ def main():
         ax.set_xlim(-0.5, 0.5)
     for path in args.dumps:
         d = read_dump(path)
+        if "c_rho" in d:    # in.sod.lammps-sph
+            d = from_lammps_sph(d)
         label = os.path.basename(path)[len("sod_"):-len(".dump")]
         p = (SOD["gamma"] - 1.0) * d["d_rho"] * d["d_u"]
         for ax, values in zip(axes, (d["d_rho"], d["vx"], p)):
