@@ -85,3 +85,50 @@ def test_bad_arguments(lmp, commands, message):
     with pytest.raises(Exception) as caught:
         lmp.commands_string(commands)
     assert message in str(caught.value), str(caught.value)
+
+
+# measured: identical to the last bit for first-order GSPH, isothermal and standard SPH (pair
+# settings, gamma and c_s restored); second-order GSPH differs by 5.3e-8 in v, because its
+# time-centred states use the current dt, which after a restart is already the next step's
+@pytest.mark.parametrize("pair, tolerance", [("godunov/sph order 1", 1e-15),
+                                             ("godunov/sph order 1 isothermal 0.7", 1e-15),
+                                             ("sph/standard alpha 0.5", 1e-15),
+                                             ("godunov/sph order 2 tolerance 1e-8", 1e-7)])
+def test_hydro_restart_continues_like_one_run(tmp_path, pair, tolerance):
+    from lammps import lammps
+
+    coeff = "* *" if "isothermal" in pair else "* * 1.4"
+
+    def start():
+        lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+        lmp.command("variable vx atom 0.2*sin(2*PI*y)")
+        dx = periodic_lattice(lmp, 16, eta=1.2, margin=1.5)
+        lmp.commands_string(f"""
+            velocity all set v_vx 0.1 0 units box
+            set group all d_u 2.5
+            pair_style {pair}
+            pair_coeff {coeff}
+            fix int all sph/godunov/integrate
+        """)
+        return lmp, dx
+
+    single, dx = start()
+    single.command("run 20")
+    reference = per_atom(single, "v"), per_atom(single, "d_u")
+    single.close()
+    first, _ = start()
+    first.command("run 10")
+    first.command(f"write_restart {tmp_path / 'hydro.restart'}")
+    first.close()
+    second = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    second.commands_string(f"""
+        read_restart {tmp_path / 'hydro.restart'}
+        comm_modify vel yes
+        neighbor {0.3 * dx} bin
+        fix sph all sph/godunov cutoff {3 * np.sqrt(2) * 1.2 * 1.5 * dx} eta 1.2
+        fix int all sph/godunov/integrate
+        run 10
+    """)
+    assert np.abs(per_atom(second, "v") - reference[0]).max() < tolerance
+    assert np.abs(per_atom(second, "d_u") - reference[1]).max() < tolerance
+    second.close()

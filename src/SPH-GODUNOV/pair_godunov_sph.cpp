@@ -263,9 +263,10 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &kernel)
         const double floor = SPHGodunov::RIEMANN_PRESSURE_FLOOR * pmax;
         left.p = std::max(left.p, floor);
         right.p = std::max(right.p, floor);
-        const double gamma = isothermal_cs_ > 0.0 ? 1.0 : 0.5 * (gamma_[type[i]] + gamma_[type[j]]);
+        const double pair_gamma =
+            isothermal_cs_ > 0.0 ? 1.0 : 0.5 * (gamma()[type[i]] + gamma()[type[j]]);
         const SPHGodunov::RiemannResult star =
-            SPHGodunov::riemann_exact(left, right, gamma, tolerance_, max_iterations_);
+            SPHGodunov::riemann_exact(left, right, pair_gamma, tolerance_, max_iterations_);
         pstar = star.p;
         ustar = star.u;
         if (!star.converged) counts_[NOT_CONVERGED] += 1.0;
@@ -302,19 +303,23 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &kernel)
 void PairGodunovSPH::write_restart_settings(FILE *fp)
 {
   int ints[3] = {order_, static_cast<int>(volume_), max_iterations_};
+  double reals[2] = {tolerance_, isothermal_cs_};
   fwrite(ints, sizeof(int), 3, fp);
-  fwrite(&tolerance_, sizeof(double), 1, fp);
+  fwrite(reals, sizeof(double), 2, fp);
 }
 
 void PairGodunovSPH::read_restart_settings(FILE *fp)
 {
   int ints[3];
+  double reals[2];
   if (comm->me == 0) {
     utils::sfread(FLERR, ints, sizeof(int), 3, fp, nullptr, error);
-    utils::sfread(FLERR, &tolerance_, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, reals, sizeof(double), 2, fp, nullptr, error);
   }
   MPI_Bcast(ints, 3, MPI_INT, 0, world);
-  MPI_Bcast(&tolerance_, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(reals, 2, MPI_DOUBLE, 0, world);
+  tolerance_ = reals[0];
+  isothermal_cs_ = reals[1];
   order_ = ints[0];
   volume_ = static_cast<VolumeInterpolation>(ints[1]);
   max_iterations_ = ints[2];

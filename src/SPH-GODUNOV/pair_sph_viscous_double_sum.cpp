@@ -31,14 +31,11 @@ static constexpr int STRESS_COMPONENTS = 9;
 /* ---------------------------------------------------------------------- */
 
 PairSPHViscousDoubleSum::PairSPHViscousDoubleSum(LAMMPS *lmp) :
-    Pair(lmp), hub_(nullptr), gradient_form_(0), volume_(VolumeInterpolation::Linear),
-    dynamic_(DynamicViscosity::Local), trace_3d_(1), nu_variable_index_(-1), nu_type_(nullptr),
-    nu_(nullptr), eta_(nullptr), sigma_(nullptr), nmax_(0),
+    PairSPHBase(lmp, "sph/viscous/double-sum", "nu"), gradient_form_(0),
+    volume_(VolumeInterpolation::Linear), dynamic_(DynamicViscosity::Local), trace_3d_(1),
+    nu_variable_index_(-1), nu_(nullptr), eta_(nullptr), sigma_(nullptr), nmax_(0),
     comm_stage_(CommStage::KinematicViscosity)
 {
-  single_enable = 0;
-  restartinfo = 1;
-  no_virial_fdotr_compute = 1;
   comm_forward = 1;
   comm_reverse = 1;
 }
@@ -48,25 +45,6 @@ PairSPHViscousDoubleSum::~PairSPHViscousDoubleSum()
   memory->destroy(nu_);
   memory->destroy(eta_);
   memory->destroy(sigma_);
-  if (allocated) {
-    memory->destroy(setflag);
-    memory->destroy(cutsq);
-    memory->destroy(nu_type_);
-  }
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairSPHViscousDoubleSum::allocate()
-{
-  allocated = 1;
-  const int n = atom->ntypes;
-  memory->create(setflag, n + 1, n + 1, "pair:setflag");
-  for (int i = 1; i <= n; i++)
-    for (int j = i; j <= n; j++) setflag[i][j] = 0;
-  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
-  memory->create(nu_type_, n + 1, "pair:nu_type");
-  for (int i = 0; i <= n; i++) nu_type_[i] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -129,33 +107,18 @@ void PairSPHViscousDoubleSum::settings(int narg, char **arg)
    pair_coeff I I nu : the kinematic viscosity of atom type(s) I
 ------------------------------------------------------------------------- */
 
-void PairSPHViscousDoubleSum::coeff(int narg, char **arg)
+void PairSPHViscousDoubleSum::check_parameter(double value, const char *text)
 {
-  if (narg != 3)
-    error->all(FLERR, "Pair coeff for sph/viscous/double-sum takes I J nu, got {} arguments",
-               narg);
-  if (!allocated) allocate();
-  int ilo, ihi, jlo, jhi;
-  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
-  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
-  if (ilo != jlo || ihi != jhi)
-    error->all(FLERR, "Pair coeff for sph/viscous/double-sum: the viscosity belongs to an atom "
-                      "type, so I and J must name the same types, not {} {}", arg[0], arg[1]);
-  const double nu = utils::numeric(FLERR, arg[2], false, lmp);
-  if (nu < 0.0)
+  if (value < 0.0)
     error->all(FLERR, "Pair coeff for sph/viscous/double-sum: kinematic viscosity must be >= 0, "
-                      "not {}", arg[2]);
-  for (int i = ilo; i <= ihi; i++) {
-    nu_type_[i] = nu;
-    for (int j = i; j <= ihi; j++) setflag[i][j] = 1;
-  }
+                      "not {}", text);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void PairSPHViscousDoubleSum::init_style()
 {
-  hub_ = FixSPHGodunov::find(lmp, "Pair style sph/viscous/double-sum");
+  PairSPHBase::init_style();
   hub_->request_velocity_gradient(static_cast<FixSPHGodunov::GradientForm>(gradient_form_),
                                   "Pair style sph/viscous/double-sum");
   if (!nu_variable_.empty()) {
@@ -167,12 +130,6 @@ void PairSPHViscousDoubleSum::init_style()
       error->all(FLERR, "Pair style sph/viscous/double-sum: variable {} for nu is not atom-style",
                  nu_variable_);
   }
-  neighbor->add_request(this);
-}
-
-double PairSPHViscousDoubleSum::init_one(int, int)
-{
-  return hub_->cutoff();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -205,7 +162,7 @@ void PairSPHViscousDoubleSum::update_viscosities()
     comm_stage_ = CommStage::KinematicViscosity;
     comm->forward_comm(this, 1);
   } else {
-    for (int i = 0; i < nall; i++) nu_[i] = nu_type_[type[i]];
+    for (int i = 0; i < nall; i++) nu_[i] = type_parameter_[type[i]];
   }
 
   if (dynamic_ == DynamicViscosity::Smoothed) {
@@ -378,31 +335,6 @@ void PairSPHViscousDoubleSum::unpack_reverse_comm(int n, int *list_recv, double 
 }
 
 /* ---------------------------------------------------------------------- */
-
-void PairSPHViscousDoubleSum::write_restart(FILE *fp)
-{
-  write_restart_settings(fp);
-  for (int i = 1; i <= atom->ntypes; i++) {
-    fwrite(&setflag[i][i], sizeof(int), 1, fp);
-    if (setflag[i][i]) fwrite(&nu_type_[i], sizeof(double), 1, fp);
-  }
-}
-
-void PairSPHViscousDoubleSum::read_restart(FILE *fp)
-{
-  read_restart_settings(fp);
-  allocate();
-  const int me = comm->me;
-  for (int i = 1; i <= atom->ntypes; i++) {
-    if (me == 0) utils::sfread(FLERR, &setflag[i][i], sizeof(int), 1, fp, nullptr, error);
-    MPI_Bcast(&setflag[i][i], 1, MPI_INT, 0, world);
-    if (setflag[i][i]) {
-      if (me == 0) utils::sfread(FLERR, &nu_type_[i], sizeof(double), 1, fp, nullptr, error);
-      MPI_Bcast(&nu_type_[i], 1, MPI_DOUBLE, 0, world);
-      for (int j = i + 1; j <= atom->ntypes; j++) setflag[i][j] = 1;
-    }
-  }
-}
 
 void PairSPHViscousDoubleSum::write_restart_settings(FILE *fp)
 {

@@ -13,22 +13,18 @@ PairStyle(sph/viscous/double-sum,PairSPHViscousDoubleSum);
 #ifndef LMP_PAIR_SPH_VISCOUS_DOUBLE_SUM_H
 #define LMP_PAIR_SPH_VISCOUS_DOUBLE_SUM_H
 
-#include "pair.h"
+#include "pair_sph_base.h"
 #include "sph_volume.h"
 
 namespace LAMMPS_NS {
 
-class PairSPHViscousDoubleSum : public Pair {
+class PairSPHViscousDoubleSum : public PairSPHBase {
  public:
   PairSPHViscousDoubleSum(class LAMMPS *);
   ~PairSPHViscousDoubleSum() override;
   void compute(int, int) override;
   void settings(int, char **) override;
-  void coeff(int, char **) override;
   void init_style() override;
-  double init_one(int, int) override;
-  void write_restart(FILE *) override;
-  void read_restart(FILE *) override;
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
@@ -41,14 +37,12 @@ class PairSPHViscousDoubleSum : public Pair {
   enum class CommStage { KinematicViscosity, DynamicViscosity };
   enum class DynamicViscosity { Local, Smoothed };    // eta = rho nu, or eq. (34)
 
-  class FixSPHGodunov *hub_;
   int gradient_form_;    // FixSPHGodunov::GradientForm as int, for restart files
   SPHGodunov::VolumeInterpolation volume_;
   DynamicViscosity dynamic_;
   int trace_3d_;                  // 1: trace factor 2/3 as in eq. (10), 0: 2/d
   std::string nu_variable_;       // atom-style variable for nu, or empty
   int nu_variable_index_;
-  double *nu_type_;               // kinematic viscosity per atom type
 
   double *nu_;                    // kinematic viscosity of owned and ghost atoms
   double *eta_;                   // dynamic viscosity of owned and ghost atoms
@@ -56,7 +50,7 @@ class PairSPHViscousDoubleSum : public Pair {
   int nmax_;
   CommStage comm_stage_;
 
-  void allocate();
+  void check_parameter(double value, const char *text) override;
   void grow_arrays();
   void update_viscosities();
   template <class Kernel> void smooth_dynamic_viscosity(const Kernel &);
