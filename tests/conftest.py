@@ -62,6 +62,20 @@ def energy_rate(lmp, fix_id="sph"):
     return np.array(lmp.numpy.extract_fix(fix_id, LMP_STYLE_ATOM, LMP_TYPE_VECTOR)[:nlocal])[order]
 
 
+def run_example(path, variables):
+    """Run an example input through the Python module with -var NAME VALUE pairs; returns the
+    thermo values of its last output line."""
+    args = ["-log", "none", "-screen", "none", "-nocite"]
+    for name, value in variables.items():
+        args += ["-var", name, str(value)]
+    instance = lammps(cmdargs=args)
+    try:
+        instance.file(path)
+        return instance.last_thermo()
+    finally:
+        instance.close()
+
+
 def mpirun():
     """The mpirun of the `mpich` wheel, beside this Python."""
     candidate = os.path.join(os.path.dirname(sys.executable), "mpirun")

@@ -6,8 +6,7 @@ import os
 import numpy as np
 import pytest
 
-from conftest import EXAMPLES
-from lammps import lammps
+from conftest import EXAMPLES, run_example
 from sphgodunov.couette import read_dump
 from sphgodunov.riemann import sample
 
@@ -21,13 +20,7 @@ def collisions(tmp_path_factory):
     folder = tmp_path_factory.mktemp("collision")
     result = {}
     for scheme in ("gsph2", "gsph1", "sph"):
-        lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite", "-var", "scheme",
-                              scheme, "-var", "out", str(folder)])
-        try:
-            lmp.file(INPUT)
-            last = lmp.last_thermo()
-        finally:
-            lmp.close()
+        last = run_example(INPUT, {"scheme": scheme, "out": folder})
         result[scheme] = (read_dump(str(folder / f"collision_{scheme}_100.dump")), last)
     return result
 

@@ -5,8 +5,7 @@ import os
 
 import pytest
 
-from conftest import EXAMPLES
-from lammps import lammps
+from conftest import EXAMPLES, run_example
 
 INPUT = os.path.join(EXAMPLES, "contact", "in.contact")
 
@@ -16,13 +15,7 @@ def contacts(tmp_path_factory):
     folder = tmp_path_factory.mktemp("contact")
     result = {}
     for scheme in ("gsph2", "gsph1", "sph"):
-        lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite", "-var", "scheme",
-                              scheme, "-var", "out", str(folder)])
-        try:
-            lmp.file(INPUT)
-            result[scheme] = lmp.last_thermo()
-        finally:
-            lmp.close()
+        result[scheme] = run_example(INPUT, {"scheme": scheme, "out": folder})
     return result
 
 

@@ -13,6 +13,18 @@ def expect_error(lmp, commands, message):
 
 PAIR = "pair_style sph/viscous/double-sum\npair_coeff * * 0.1\n"
 
+# 20 random atoms in a 2d box, no SPH styles yet
+RANDOM_ATOMS = """
+units lj
+dimension 2
+atom_style atomic
+comm_modify vel yes
+region box block 0 1 0 1 -0.5 0.5
+create_box 1 box
+create_atoms 1 random 20 4711 box
+mass 1 1.0
+"""
+
 
 @pytest.mark.parametrize("commands, message", [
     ("pair_style sph/viscous/double-sum\npair_coeff * * -0.1",
@@ -40,15 +52,7 @@ def test_bad_arguments(lmp, commands, message):
     ("group half id <= 10\nfix s half sph/godunov cutoff 0.1", "must use group all, not half"),
 ])
 def test_bad_hub_arguments(lmp, commands, message):
-    lmp.commands_string("""
-        units lj
-        dimension 2
-        atom_style atomic
-        region box block 0 1 0 1 -0.5 0.5
-        create_box 1 box
-        create_atoms 1 random 20 4711 box
-        mass 1 1.0
-    """)
+    lmp.commands_string(RANDOM_ATOMS)
     expect_error(lmp, commands, message)
 
 
@@ -60,32 +64,13 @@ def test_smoothing_length_beyond_cutoff(lmp):
 
 
 def test_pair_style_without_hub(lmp):
-    lmp.commands_string("""
-        units lj
-        dimension 2
-        atom_style atomic
-        comm_modify vel yes
-        region box block 0 1 0 1 -0.5 0.5
-        create_box 1 box
-        create_atoms 1 random 20 4711 box
-        mass 1 1.0
-    """)
+    lmp.commands_string(RANDOM_ATOMS)
     expect_error(lmp, PAIR + "run 0", "Pair style sph/viscous/double-sum requires fix sph/godunov")
 
 
 def test_integrator_without_hub(lmp):
-    lmp.commands_string("""
-        units lj
-        dimension 2
-        atom_style atomic
-        region box block 0 1 0 1 -0.5 0.5
-        create_box 1 box
-        create_atoms 1 random 20 4711 box
-        mass 1 1.0
-        pair_style zero 0.1
-        pair_coeff * *
-        fix int all sph/godunov/integrate
-    """)
+    lmp.commands_string(RANDOM_ATOMS + "pair_style zero 0.1\npair_coeff * *\n"
+                        "fix int all sph/godunov/integrate\n")
     expect_error(lmp, "run 0", "Fix sph/godunov/integrate requires fix sph/godunov")
 
 
