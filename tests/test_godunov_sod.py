@@ -6,7 +6,7 @@ import os
 import numpy as np
 import pytest
 
-from conftest import EXAMPLES, assert_same_columns, by_position, run_on_ranks
+from conftest import EXAMPLES, assert_same_columns, by_position, run_lmp, run_on_ranks
 from lammps import lammps
 from sphgodunov.couette import read_dump
 from sphgodunov.shocktube import from_lammps_sph, l1_errors
@@ -186,16 +186,17 @@ def test_sod_is_independent_of_the_number_of_ranks(tmp_path, nprocs):
 def test_lammps_sph_package_on_the_same_tube(tmp_path):
     """The same tube with LAMMPS's own SPH package (Lucy kernel of support 4.5 dx, continuity
     density refreshed by sph/rhosum every step, alpha = 1), for the comparison in the docs.
-    Measured L1 (rho, v, p): n = 50: 2.472e-2, 7.970e-2, 3.134e-2; n = 100: 1.442e-2,
+    It runs in a fresh `lmp` process: pair sph/idealgas never sets viscosity[2][1] (its init_one
+    mirrors cut but not viscosity), so a pair visited as (type 2, type 1) reads uninitialised
+    memory, which is zero in a fresh process and was garbage (lost atoms) after other tests in
+    this one. Measured L1 (rho, v, p): n = 50: 2.472e-2, 7.970e-2, 3.134e-2; n = 100: 1.442e-2,
     4.352e-2, 1.679e-2 (SPH-GODUNOV gsph2 at n = 100: 1.694e-2, 5.142e-2, 1.888e-2)."""
     measured = {50: (2.472e-2, 7.970e-2, 3.134e-2), 100: (1.442e-2, 4.352e-2, 1.679e-2)}
     for n, values in measured.items():
-        lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite", "-var", "n", str(n),
-                              "-var", "out", str(tmp_path)])
-        try:
-            lmp.file(os.path.join(EXAMPLES, "sod", "in.sod.lammps-sph"))
-        finally:
-            lmp.close()
+        result = run_lmp(["-in", os.path.join(EXAMPLES, "sod", "in.sod.lammps-sph"), "-log", "none",
+                          "-screen", "none", "-nocite", "-var", "n", str(n), "-var", "out",
+                          str(tmp_path)], cwd=str(tmp_path))
+        assert result.returncode == 0, result.stdout[-2000:] + result.stderr[-2000:]
         dump = from_lammps_sph(read_dump(str(tmp_path / f"sod_lammps-sph_{n}.dump")))
         errors = l1_errors(dump, 0.15)
         for name, value in zip(("rho", "v", "p"), values):
