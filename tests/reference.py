@@ -7,11 +7,16 @@ from scipy.special import erf
 
 
 def gaussian(r2, h, dim=2):
-    """Gaussian truncated at 3h and renormalised: value W and F = (1/r) dW/dr."""
+    """Gaussian cut at 3h, shifted by its value there and renormalised:
+    W = A h^-d (exp(-q^2) - exp(-9)) for q = r/h < 3, and F = (1/r) dW/dr."""
+    ball = {1: 6.0, 2: 9.0 * np.pi, 3: 36.0 * np.pi}[dim]          # volume of q < 3
     inside = {1: erf(3.0), 2: 1.0 - np.exp(-9.0),
               3: erf(3.0) - 6.0 / np.sqrt(np.pi) * np.exp(-9.0)}[dim]
-    w = np.where(r2 < 9.0 * h * h, np.exp(-r2 / (h * h)) / (np.sqrt(np.pi) * h) ** dim / inside, 0.0)
-    return w, -2.0 / (h * h) * w
+    amplitude = 1.0 / (np.pi ** (dim / 2) * inside - np.exp(-9.0) * ball) / h ** dim
+    q2 = r2 / (h * h)
+    support = q2 < 9.0
+    w = np.where(support, amplitude * (np.exp(-q2) - np.exp(-9.0)), 0.0)
+    return w, np.where(support, -2.0 / (h * h) * amplitude * np.exp(-q2), 0.0)
 
 
 def separations(x):

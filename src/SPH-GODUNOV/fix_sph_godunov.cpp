@@ -15,6 +15,7 @@
 #include "pair.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -41,14 +42,14 @@ static constexpr int GRADIENT_COMPONENTS = 9;
 FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kernel_(KernelKind::Gaussian), cutoff_(0.0), eta_(1.0),
     mutual_factor_(std::sqrt(2.0)), htol_(1.0e-6), hiter_max_(50), frozen_groupbit_(0),
-    state_fix_id_(nullptr), index_rho_(-1), index_u_(-1), index_h_(-1), energy_rate_(nullptr),
+    index_rho_(-1), index_u_(-1), index_h_(-1), sph_force_(nullptr), energy_rate_(nullptr),
     velocity_gradient_(nullptr), density_gradient_(nullptr), pressure_gradient_(nullptr),
     pressure_(nullptr), sound_speed_(nullptr), gradient_requested_(false),
     density_gradient_requested_(false), pressure_gradient_requested_(false),
-    gradient_form_(GradientForm::Symmetric), pressure_source_(nullptr), nmax_(0),
-    nmax_gradient_(0), nmax_hydro_(0),
-    comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr),
-    viscous_scale_local_(0.0), signal_scale_local_(0.0), last_iterations_(0), centring_dt_(0.0)
+    time_centring_requested_(false), gradient_form_(GradientForm::Symmetric),
+    pressure_source_(nullptr), planner_(nullptr), nmax_(0), nmax_gradient_(0), nmax_hydro_(0),
+    comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), viscous_scale_local_(0.0),
+    signal_scale_local_(0.0), last_iterations_(0), mean_iterations_(0.0), centring_dt_(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sph_godunov);
   if (igroup != 0) error->all(FLERR, "Fix sph/godunov must use group all, not {}", arg[1]);
@@ -87,15 +88,35 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
   }
   if (cutoff_ <= 0.0) error->all(FLERR, "Fix sph/godunov requires the cutoff keyword");
 
+  // A particle alone in its kernel has rho = m W(0, h) = m w0 / h^d, so h = eta (m/rho)^(1/d)
+  // maps h to eta w0^(-1/d) h: below eta = w0^(1/d) every h shrinks towards 0 before the
+  // neighbours count, and the iteration finds the spurious root h -> 0 (docs/design.md).
+  const int dim = domain->dimension;
+  double self_only_eta = 0.0;
+  SPHGodunov::with_kernel(kernel_, dim, [&](auto kernel) {
+    self_only_eta = std::pow(kernel.value(0.0, 1.0), 1.0 / dim);
+  });
+  if (eta_ <= self_only_eta)
+    error->all(FLERR, "Fix sph/godunov eta {} is too small for the {} kernel in {}d: it must be "
+               "> {:.4f}, where a particle's own weight alone sets its smoothing length and h "
+               "collapses to 0; use eta >= 1", eta_, kernel_ == KernelKind::Gaussian ? "gaussian"
+               : "spline", dim, self_only_eta);
+  // measured on a square lattice: density 0.75% high at eta 0.8 (Gaussian), 2.3% at 0.8 (spline)
+  if (eta_ < 1.4 * self_only_eta && comm->me == 0)
+    error->warning(FLERR, "Fix sph/godunov eta {} is below {:.3f}, 1.4 times the limit where a "
+                   "particle's own weight alone sets h: the summation density of a square "
+                   "lattice is off by more than 0.7% there; use eta >= 1", eta_,
+                   1.4 * self_only_eta);
+
   vector_flag = 1;
-  size_vector = 2;
+  size_vector = 3;
   global_freq = 1;
   extvector = 0;
   peratom_flag = 1;
   size_peratom_cols = 0;
   peratom_freq = 1;
   comm_forward = GRADIENT_COMPONENTS + 6;
-  comm_reverse = 1;
+  comm_reverse = 4;    // SPH force and de/dt of ghost atoms
   dynamic_group_allow = 0;
 }
 
@@ -104,7 +125,7 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
 FixSPHGodunov::~FixSPHGodunov()
 {
   // the fix property/atom with the state stays defined: its per-atom data outlive this fix
-  delete[] state_fix_id_;
+  memory->destroy(sph_force_);
   memory->destroy(energy_rate_);
   memory->destroy(velocity_gradient_);
   memory->destroy(density_gradient_);
@@ -122,18 +143,18 @@ int FixSPHGodunov::setmask()
 
 /* ----------------------------------------------------------------------
    the state lives in a fix property/atom, so that `set`, `dump custom`,
-   atom-style variables and restart files see d_rho, d_u and d_h
+   atom-style variables and restart files see d_rho, d_u and d_h; its ID is
+   the same for every hub, so that read_restart hands it to a hub of any ID
 ------------------------------------------------------------------------- */
 
 void FixSPHGodunov::post_constructor()
 {
-  state_fix_id_ = utils::strdup(std::string(id) + "_STATE");
   int flag, cols;
   const int irho = atom->find_custom("rho", flag, cols);
   const int iu = atom->find_custom("u", flag, cols);
   const int ih = atom->find_custom("h", flag, cols);
   if (irho < 0 && iu < 0 && ih < 0) {
-    modify->add_fix(fmt::format("{} all property/atom d_rho d_u d_h ghost yes", state_fix_id_));
+    modify->add_fix(fmt::format("{} all property/atom d_rho d_u d_h ghost yes", STATE_FIX_ID));
   } else if (irho < 0 || iu < 0 || ih < 0) {
     error->all(FLERR, "Fix sph/godunov needs all of the per-atom properties d_rho, d_u, d_h "
                       "or none of them");
@@ -180,9 +201,12 @@ FixSPHGodunov *FixSPHGodunov::find(LAMMPS *lmp, const char *caller)
 
 void FixSPHGodunov::request_velocity_gradient(GradientForm form, const char *requester)
 {
+  auto name = [](GradientForm f) {
+    return f == GradientForm::Symmetric ? "the symmetric one (eq. 15)" : "the nonsymmetric one (eq. 16)";
+  };
   if (gradient_requested_ && form != gradient_form_)
-    error->all(FLERR, "{}: another style asked fix sph/godunov for the other velocity-gradient form",
-               requester);
+    error->all(FLERR, "{} needs {} of the velocity gradient, another pair style in force needs "
+               "{}; fix sph/godunov computes one", requester, name(form), name(gradient_form_));
   gradient_requested_ = true;
   gradient_form_ = form;
 }
@@ -190,9 +214,29 @@ void FixSPHGodunov::request_velocity_gradient(GradientForm form, const char *req
 void FixSPHGodunov::set_pressure_source(PressureSource *source, const char *requester)
 {
   if (pressure_source_ && pressure_source_ != source)
-    error->all(FLERR, "{}: another pair style already gives fix sph/godunov its equation of state",
-               requester);
+    error->all(FLERR, "{}: another hydrodynamic pair style in force already gives fix "
+               "sph/godunov its equation of state; use one of them", requester);
   pressure_source_ = source;
+}
+
+/* ----------------------------------------------------------------------
+   every pair style in force: the pair style itself or each sub-style of a
+   hybrid (found by name through Force::pair_match, since the host's public
+   headers do not include the hybrid's class)
+------------------------------------------------------------------------- */
+
+static std::vector<Pair *> pair_styles_in_force(Force *force)
+{
+  std::vector<Pair *> styles;
+  if (!force->pair) return styles;
+  if (!utils::strmatch(force->pair_style, "^hybrid")) return {force->pair};
+  for (const auto &entry : *force->pair_map)
+    for (int k = 1;; ++k) {
+      Pair *sub = force->pair_match(entry.first, 1, k);
+      if (!sub || std::find(styles.begin(), styles.end(), sub) != styles.end()) break;
+      styles.push_back(sub);
+    }
+  return styles;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -200,13 +244,59 @@ void FixSPHGodunov::set_pressure_source(PressureSource *source, const char *requ
 void FixSPHGodunov::init()
 {
   update_state();
+  if (update->whichflag == 2)
+    error->all(FLERR, "Fix sph/godunov does not support minimize: SPH styles have no potential "
+                      "energy to minimise; use run (with damping, e.g. fix viscous, to relax)");
   if (!comm->ghost_velocity)
     error->all(FLERR, "Fix sph/godunov requires ghost velocities: use comm_modify vel yes");
   if (!force->pair) error->all(FLERR, "Fix sph/godunov requires a pair style of SPH-GODUNOV");
   if (force->pair->cutforce < cutoff_)
     error->all(FLERR, "Fix sph/godunov cutoff {} exceeds the pair cutoff {}", cutoff_,
                force->pair->cutforce);
+  collect_requests();
   neighbor->add_request(this, NeighConst::REQ_FULL);
+}
+
+/* ----------------------------------------------------------------------
+   what the styles in force need, asked afresh at every init: gradients and
+   the equation of state from the pair styles, the atoms that keep their
+   state from the blocks (Fix::extract), the step planner from the integrator
+------------------------------------------------------------------------- */
+
+void FixSPHGodunov::collect_requests()
+{
+  gradient_requested_ = density_gradient_requested_ = pressure_gradient_requested_ = false;
+  time_centring_requested_ = false;
+  gradient_form_ = GradientForm::Symmetric;
+  pressure_source_ = nullptr;
+  int clients = 0;
+  for (Pair *style : pair_styles_in_force(force))
+    if (auto client = dynamic_cast<Client *>(style)) {
+      client->add_requests(*this);
+      ++clients;
+    }
+  if (clients == 0)
+    error->all(FLERR, "Fix sph/godunov: pair style {} has no style of SPH-GODUNOV, so no SPH "
+               "force would act; use godunov/sph, sph/standard or sph/viscous/double-sum (alone "
+               "or in hybrid/overlay)", force->pair_style);
+  if (pressure_gradient_requested_ && !pressure_source_)
+    error->all(FLERR, "Fix sph/godunov: a pressure gradient needs an equation of state");
+
+  frozen_groupbit_ = 0;
+  planner_ = nullptr;
+  for (Fix *fix : modify->get_fix_list()) {
+    int dim = 0;
+    auto frozen = static_cast<int *>(fix->extract("sph_godunov_frozen_state", dim));
+    if (frozen && *frozen) frozen_groupbit_ |= fix->groupbit;
+    if (auto planner = dynamic_cast<StepPlanner *>(fix)) {
+      if (!planner_) planner_ = planner;
+    } else if (fix->time_integrate && !utils::strmatch(fix->style, "^sph/godunov/") &&
+               comm->me == 0) {
+      error->warning(FLERR, "Fix sph/godunov: fix {} ({}) moves atoms but evolves neither the "
+                     "internal energy d_u with de/dt nor the timestep from the SPH stability "
+                     "limits; use fix sph/godunov/integrate", fix->id, fix->style);
+    }
+  }
 }
 
 void FixSPHGodunov::init_list(int, NeighList *ptr)
@@ -214,11 +304,37 @@ void FixSPHGodunov::init_list(int, NeighList *ptr)
   list_ = ptr;
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the first force evaluation of a run; with time-centred states, the step
+   they look ahead with is the integrator's: the length of its last step,
+   or, before it took one, the step it plans from a dry force evaluation
+------------------------------------------------------------------------- */
 
 void FixSPHGodunov::setup_pre_force(int vflag)
 {
   pre_force(vflag);
+  if (time_centring_requested_ && planner_) plan_first_step();
+}
+
+void FixSPHGodunov::plan_first_step()
+{
+  if (planner_->last_step() > 0.0) {
+    centring_dt_ = planner_->last_step();
+    return;
+  }
+  // the stability scales do not depend on the centring step: a dry evaluation gives them,
+  // and atom->f (which other sub-styles of a hybrid add to) is restored after it
+  const int nall = atom->nlocal + atom->nghost;
+  std::vector<double> saved_force(3 * static_cast<size_t>(nall));
+  for (int i = 0; i < nall; ++i)
+    for (int a = 0; a < 3; ++a) saved_force[3 * i + a] = atom->f[i][a];
+  force->pair->compute(0, 0);
+  double viscous, signal;
+  stability_scales(viscous, signal);
+  centring_dt_ = planner_->planned_step(viscous, signal);
+  for (int i = 0; i < nall; ++i)
+    for (int a = 0; a < 3; ++a) atom->f[i][a] = saved_force[3 * i + a];
+  clear_pair_outputs();
 }
 
 /* ----------------------------------------------------------------------
@@ -228,6 +344,7 @@ void FixSPHGodunov::setup_pre_force(int vflag)
 void FixSPHGodunov::pre_force(int)
 {
   grow_work_arrays();
+  check_state();
   const int dim = domain->dimension;
   const int nall = atom->nlocal + atom->nghost;
 
@@ -240,8 +357,6 @@ void FixSPHGodunov::pre_force(int)
                                                sound_speed_);
 
   if (gradient_requested_ || density_gradient_requested_ || pressure_gradient_requested_) {
-    if (pressure_gradient_requested_ && !pressure_source_)
-      error->all(FLERR, "Fix sph/godunov: a pressure gradient needs an equation of state");
     SPHGodunov::with_kernel(kernel_, dim, [&](auto kernel) {
       using K = decltype(kernel);
       const int which = 4 * gradient_requested_ + 2 * density_gradient_requested_ +
@@ -260,9 +375,66 @@ void FixSPHGodunov::pre_force(int)
     comm->forward_comm(this, gradient_comm_size());
   }
 
-  for (int i = 0; i < nall; ++i) energy_rate_[i] = 0.0;
+  clear_pair_outputs();
+}
+
+/// zero what the pair styles add to (SPH force, de/dt, owned + ghost) and the stability scales
+void FixSPHGodunov::clear_pair_outputs()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; ++i) {
+    energy_rate_[i] = 0.0;
+    sph_force_[i][0] = sph_force_[i][1] = sph_force_[i][2] = 0.0;
+  }
   viscous_scale_local_ = std::numeric_limits<double>::infinity();
   signal_scale_local_ = std::numeric_limits<double>::infinity();
+}
+
+/* ----------------------------------------------------------------------
+   the state the passes read must be finite and physical: positive finite
+   mass, finite x and v, finite u (>= 0 where the equation of state uses it);
+   one branch-free sweep, and the culprit is named only when it fails
+------------------------------------------------------------------------- */
+
+void FixSPHGodunov::check_state()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  const double *u = internal_energy();
+  const bool u_read = pressure_source_ && pressure_source_->uses_internal_energy();
+  const int nlocal = atom->nlocal;
+  bool all_good = true;
+  for (int i = 0; i < nlocal; ++i) {
+    const double m = particle_mass(i);
+    all_good &= (m > 0.0) & std::isfinite(m) & std::isfinite(u[i]) & !(u_read & (u[i] < 0.0)) &
+        std::isfinite(x[i][0]) & std::isfinite(x[i][1]) & std::isfinite(x[i][2]) &
+        std::isfinite(v[i][0]) & std::isfinite(v[i][1]) & std::isfinite(v[i][2]);
+  }
+  if (all_good) return;
+
+  for (int i = 0; i < nlocal; ++i) {
+    const tagint id = atom->tag[i];
+    const bigint step = update->ntimestep;
+    const double m = particle_mass(i);
+    if (!(m > 0.0) || !std::isfinite(m))
+      error->one(FLERR, "Fix sph/godunov: atom {} has mass {} at step {}; it must be finite and "
+                 "> 0", id, m, step);
+    for (int a = 0; a < 3; ++a)
+      if (!std::isfinite(x[i][a]))
+        error->one(FLERR, "Fix sph/godunov: atom {} has position {} = {} at step {}; a force "
+                   "diverged in the step before", id, "xyz"[a], x[i][a], step);
+    for (int a = 0; a < 3; ++a)
+      if (!std::isfinite(v[i][a]))
+        error->one(FLERR, "Fix sph/godunov: atom {} has velocity v{} = {} at step {}; check the "
+                   "input (velocity, set, variables) or a force that diverged", id, "xyz"[a],
+                   v[i][a], step);
+    if (!std::isfinite(u[i]))
+      error->one(FLERR, "Fix sph/godunov: atom {} has internal energy d_u = {} at step {}; check "
+                 "the input (set d_u, variables) or a force that diverged", id, u[i], step);
+    if (u_read && u[i] < 0.0)
+      error->one(FLERR, "Fix sph/godunov: atom {} has internal energy d_u = {} < 0 at step {}; "
+                 "the ideal-gas pressure (gamma - 1) rho u needs u >= 0", id, u[i], step);
+  }
 }
 
 int FixSPHGodunov::gradient_comm_size() const
@@ -272,8 +444,10 @@ int FixSPHGodunov::gradient_comm_size() const
 }
 
 /* ----------------------------------------------------------------------
-   after the pair styles: the de/dt they gave ghost atoms (half lists with
-   newton on) goes back to the owners, once for all styles
+   after the pair styles: the SPH force and de/dt they gave ghost atoms (half
+   lists with newton on) go back to the owners, once for all styles; then the
+   SPH force joins atom->f, where the other forces (other pair styles, fixes)
+   are or will be, and the integrator tells the two apart (docs/design.md)
 ------------------------------------------------------------------------- */
 
 void FixSPHGodunov::setup_pre_reverse(int eflag, int vflag)
@@ -284,11 +458,15 @@ void FixSPHGodunov::setup_pre_reverse(int eflag, int vflag)
 void FixSPHGodunov::pre_reverse(int, int)
 {
   if (force->newton_pair) comm->reverse_comm(this);
+  double **f = atom->f;
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (int a = 0; a < 3; ++a) f[i][a] += sph_force_[i][a];
 }
 
 /* ----------------------------------------------------------------------
    rho_i = sum_j m_j W(x_i - x_j, h_i) with h_i = eta (m_i/rho_i)^(1/d):
    fixed-point iteration from the previous h, bisection when it does not settle
+   (the kernel is continuous at its support, so rho(h) is too, docs/design.md)
 ------------------------------------------------------------------------- */
 
 template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel)
@@ -306,13 +484,14 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
   int *numneigh = list_->numneigh;
   int **firstneigh = list_->firstneigh;
   last_iterations_ = 0;
+  bigint passes = 0;
 
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
     const double mi = particle_mass(i);
 
     if (mask[i] & frozen_groupbit_) {
-      if (rho[i] <= 0.0)
+      if (!(rho[i] > 0.0) || !std::isfinite(rho[i]))
         error->one(FLERR, "Fix sph/godunov: atom {} keeps its density but has d_rho = {}; "
                    "set it with the set command", atom->tag[i], rho[i]);
       if (h[i] <= 0.0) h[i] = eta_ * std::pow(mi / rho[i], inv_dim);
@@ -370,12 +549,11 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
     }
 
     if (!converged) {
-      // bisection on f(h) = eta (m/rho(h))^(1/d) - h, which is > 0 for small h
+      // bisection on f(h) = eta (m/rho(h))^(1/d) - h, which is > 0 for small h (eta is above
+      // the self-only limit of the constructor)
       double lo = 1.0e-3 * hmax, hi = hmax;
-      if (target(density_at(hi)) > hi)
-        error->one(FLERR, "Fix sph/godunov: smoothing length of atom {} needs a kernel support "
-                   "beyond the cutoff {}; raise the cutoff of fix sph/godunov", atom->tag[i],
-                   cutoff_);
+      const double h_needed = target(density_at(hi));
+      if (h_needed > hi) stop_on_smoothing_length<Kernel>(i, h_needed, ninside);
       for (int k = 0; k < 200 && hi - lo > htol_ * hi; ++k) {
         const double mid = 0.5 * (lo + hi);
         if (target(density_at(mid)) > mid)
@@ -388,14 +566,53 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
       rr = density_at(hh);
     }
 
-    if (hh >= hmax && target(rr) > hmax * (1.0 + htol_))
-      error->one(FLERR, "Fix sph/godunov: smoothing length {} of atom {} needs a kernel support "
-                 "of {} > cutoff {}; raise the cutoff of fix sph/godunov", target(rr), atom->tag[i],
-                 target(rr) * Kernel::support * mutual_factor_, cutoff_);
+    if (hh >= hmax && target(rr) > hmax * (1.0 + htol_)) {
+      gather(hmax);
+      stop_on_smoothing_length<Kernel>(i, target(rr), ninside);
+    }
     rho[i] = rr;
     h[i] = hh;
     last_iterations_ = std::max(last_iterations_, iter);
+    passes += iter;
   }
+  bigint all_passes = 0, all_atoms = 0, atoms = inum;
+  MPI_Allreduce(&passes, &all_passes, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  MPI_Allreduce(&atoms, &all_atoms, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  mean_iterations_ = all_atoms ? static_cast<double>(all_passes) / all_atoms : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   atom i needs a smoothing length beyond the cutoff (work_rsq_ holds its
+   neighbours inside the support of hmax). Where the neighbour count grows
+   with the radius (a filled gas, a free surface, a single layer, a chain),
+   a smoothing length exists and a larger cutoff reaches it; where it does
+   not (an isolated particle, a small cluster), none exists at any cutoff.
+   A filled neighbourhood with h = eta dx holds about V_d (R eta)^d particles
+   inside the support of radius R h (V_d the volume of the unit ball).
+------------------------------------------------------------------------- */
+
+template <class Kernel>
+void FixSPHGodunov::stop_on_smoothing_length(int i, double h_needed, int neighbours)
+{
+  const int dim = domain->dimension;
+  const double hmax = cutoff_ / (Kernel::support * mutual_factor_);
+  const double radius = Kernel::support * hmax;
+  int inner = 0;    // neighbours inside half the radius
+  for (int k = 0; k < neighbours; ++k) inner += work_rsq_[k] < 0.25 * radius * radius;
+  const double ball = dim == 1 ? 2.0 : (dim == 2 ? M_PI : 4.0 / 3.0 * M_PI);
+  const double filled = ball * std::pow(Kernel::support * eta_, dim);
+  if (neighbours < 1.5 * inner || neighbours == 0)
+    error->one(FLERR, "Fix sph/godunov: atom {} is isolated: {} neighbours inside radius {} and "
+               "{} inside {}, where its kernel needs about {:.0f} (eta {}, {}d); its kernel "
+               "gathers no more mass as it grows, so no smoothing length exists at any cutoff: "
+               "give it neighbours", atom->tag[i], neighbours, radius, inner, 0.5 * radius,
+               filled, eta_, dim);
+  error->one(FLERR, "Fix sph/godunov: smoothing length {} of atom {} needs a kernel support of "
+             "{} > cutoff {}: it has {} neighbours inside the support the cutoff allows, where a "
+             "filled neighbourhood holds about {:.0f} (eta {}, {}d); an expanded gas, a free "
+             "surface or a single layer makes h grow: raise the cutoff of fix sph/godunov (to "
+             "{} at least)", h_needed, atom->tag[i], h_needed * Kernel::support * mutual_factor_,
+             cutoff_, neighbours, filled, eta_, dim, h_needed * Kernel::support * mutual_factor_);
 }
 
 /* ----------------------------------------------------------------------
@@ -485,6 +702,7 @@ void FixSPHGodunov::grow_work_arrays()
   if (atom->nmax > nmax_) {
     nmax_ = atom->nmax;
     memory->grow(energy_rate_, nmax_, "sphgodunov:energy_rate");
+    memory->grow(sph_force_, nmax_, 3, "sphgodunov:sph_force");
     vector_atom = energy_rate_;
   }
   // gradients and pressures cost memory only in runs whose pair styles asked for them
@@ -532,7 +750,8 @@ double FixSPHGodunov::centring_timestep() const
 }
 
 /* ----------------------------------------------------------------------
-   [1] total internal energy sum m u, [2] most smoothing-length iterations of an atom
+   [1] total internal energy sum m u, [2] most smoothing-length passes of an
+   atom in the last step, [3] passes per atom in the last step
 ------------------------------------------------------------------------- */
 
 double FixSPHGodunov::compute_vector(int n)
@@ -544,6 +763,7 @@ double FixSPHGodunov::compute_vector(int n)
     MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, world);
     return total;
   }
+  if (n == 2) return mean_iterations_;
   int most = 0;
   MPI_Allreduce(&last_iterations_, &most, 1, MPI_INT, MPI_MAX, world);
   return most;
@@ -604,19 +824,28 @@ void FixSPHGodunov::unpack_forward_comm(int n, int first, double *buf)
 
 int FixSPHGodunov::pack_reverse_comm(int n, int first, double *buf)
 {
-  for (int k = 0; k < n; ++k) buf[k] = energy_rate_[first + k];
-  return n;
+  int m = 0;
+  for (int i = first; i < first + n; ++i) {
+    for (int a = 0; a < 3; ++a) buf[m++] = sph_force_[i][a];
+    buf[m++] = energy_rate_[i];
+  }
+  return m;
 }
 
 void FixSPHGodunov::unpack_reverse_comm(int n, int *list, double *buf)
 {
-  for (int k = 0; k < n; ++k) energy_rate_[list[k]] += buf[k];
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    const int i = list[k];
+    for (int a = 0; a < 3; ++a) sph_force_[i][a] += buf[m++];
+    energy_rate_[i] += buf[m++];
+  }
 }
 
 /* ---------------------------------------------------------------------- */
 
 double FixSPHGodunov::memory_usage()
 {
-  return ((double) nmax_ + (double) nmax_gradient_ * (GRADIENT_COMPONENTS + 6) +
+  return (4.0 * nmax_ + (double) nmax_gradient_ * (GRADIENT_COMPONENTS + 6) +
           2.0 * nmax_hydro_) * sizeof(double);
 }

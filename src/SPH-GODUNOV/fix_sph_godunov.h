@@ -3,9 +3,12 @@
 
    Owns the per-particle SPH state and the order of the passes before the
    pair styles add their forces (docs/design.md):
+     0. check of the state it reads (finite, physical)
      1. density by summation with an individual smoothing length (every step)
-     2. velocity gradient, when a pair style asked for it
-   each followed by forward communication to the ghost atoms.
+     2. velocity, density and pressure gradients, when a pair style asked for them
+   each followed by forward communication to the ghost atoms; after the pair
+   styles, the SPH forces and de/dt of ghost atoms go back to their owners and
+   the SPH forces join atom->f.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -34,9 +37,34 @@ class FixSPHGodunov : public Fix {
    public:
     virtual void pressure_and_sound_speed(int n, const double *rho, const double *u, double *p,
                                           double *c) = 0;
+    /// false for an isothermal gas: its u is neither read nor evolved
+    virtual bool uses_internal_energy() const = 0;
 
    protected:
     ~PressureSource() = default;    // never deleted through this interface
+  };
+
+  /// a pair style of the package: at every init the hub asks each pair style in force (a
+  /// hybrid's sub-styles included) what it needs, so that a redefined pair style never
+  /// leaves the requests of the one before
+  class Client {
+   public:
+    virtual void add_requests(FixSPHGodunov &hub) = 0;
+
+   protected:
+    ~Client() = default;
+  };
+
+  /// the integrator, as the hub sees it: the step that time-centred states look ahead with
+  class StepPlanner {
+   public:
+    /// length of the last step taken, 0 before the first one
+    virtual double last_step() const = 0;
+    /// the step it takes next, given the global stability scales (min h^2/nu, min h/v_sig)
+    virtual double planned_step(double viscous_scale, double signal_scale) const = 0;
+
+   protected:
+    ~StepPlanner() = default;
   };
 
   FixSPHGodunov(class LAMMPS *, int, char **);
@@ -56,12 +84,18 @@ class FixSPHGodunov : public Fix {
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
+  /// ID of the fix property/atom that holds d_rho, d_u, d_h: one name for every hub, so that
+  /// a restart file gives its state to a hub of any ID
+  static constexpr const char *STATE_FIX_ID = "SPH_GODUNOV_STATE";
+
   // ---- what the other styles of the package use --------------------------------
   static FixSPHGodunov *find(class LAMMPS *, const char *caller);
 
   double *density() const;           // rho, owned and ghost atoms
   double *internal_energy() const;   // u, owned atoms
   double *smoothing_length() const;  // h, owned and ghost atoms
+  /// the forces of the SPH pair styles alone (owned + ghost); the hub adds them to atom->f
+  double **sph_force() const { return sph_force_; }
   double *energy_rate() const { return energy_rate_; }    // de/dt (total-energy form), owned + ghost
   double **velocity_gradient() const { return velocity_gradient_; }    // [i][3a+b], owned + ghost
   double **density_gradient() const { return density_gradient_; }      // [i][a], owned + ghost
@@ -72,19 +106,25 @@ class FixSPHGodunov : public Fix {
   {
     return atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
   }
+  /// false when an isothermal equation of state makes u meaningless: the integrator keeps it
+  bool evolves_internal_energy() const
+  {
+    return !pressure_source_ || pressure_source_->uses_internal_energy();
+  }
 
   SPHGodunov::KernelKind kernel() const { return kernel_; }
   double cutoff() const { return cutoff_; }
   /// h of the kernel in the mutually smoothed sums: sqrt(2) h (Inutsuka 2002) or h (PySPH)
   double mutual_smoothing_factor() const { return mutual_factor_; }
 
+  // ---- requests, made from Client::add_requests while the hub initialises ---------
   void request_velocity_gradient(GradientForm, const char *requester);
   void request_density_gradient() { density_gradient_requested_ = true; }
   void request_pressure_gradient() { pressure_gradient_requested_ = true; }
+  /// second-order states look ahead by half a step: the first step of a run is planned first
+  void request_time_centring() { time_centring_requested_ = true; }
   /// p and c every step, ghosts included, from this style's equation of state
   void set_pressure_source(PressureSource *, const char *requester);
-  /// particles of this group keep the density and smoothing length they were given
-  void freeze_state(int groupbit_frozen) { frozen_groupbit_ |= groupbit_frozen; }
 
   /// the pair styles report their stability scales while they compute (min h^2/nu, min h/v_sig)
   void report_viscous_timescale(double h2_over_nu);
@@ -93,7 +133,8 @@ class FixSPHGodunov : public Fix {
   void stability_scales(double &viscous, double &signal) const;
 
   /// the step length that time-centred (second-order) states look ahead with: the length of
-  /// the last step the integrator took, or update->dt before it took any
+  /// the last step the integrator took, the step it plans for its first one, or update->dt
+  /// without an integrator
   double centring_timestep() const;
   void set_centring_timestep(double dt) { centring_dt_ = dt; }
 
@@ -106,32 +147,41 @@ class FixSPHGodunov : public Fix {
   double mutual_factor_;
   double htol_;            // relative tolerance of the smoothing-length iteration
   int hiter_max_;          // iteration cap
-  int frozen_groupbit_;
+  int frozen_groupbit_;    // atoms that keep the rho and h they were given (blocks)
 
-  char *state_fix_id_;     // fix property/atom holding d_rho, d_u, d_h
   int index_rho_, index_u_, index_h_;
 
+  double **sph_force_;
   double *energy_rate_;
   double **velocity_gradient_, **density_gradient_, **pressure_gradient_;
   double *pressure_, *sound_speed_;
   bool gradient_requested_, density_gradient_requested_, pressure_gradient_requested_;
+  bool time_centring_requested_;
   GradientForm gradient_form_;
   PressureSource *pressure_source_;
+  StepPlanner *planner_;
   int nmax_, nmax_gradient_, nmax_hydro_;
   CommStage comm_stage_;
   class NeighList *list_;
 
   double viscous_scale_local_, signal_scale_local_;
-  int last_iterations_;
-  double centring_dt_;    // 0 until the integrator reports a step
+  int last_iterations_;          // most smoothing-length passes of an atom in the last step
+  double mean_iterations_;       // passes per atom in the last step
+  double centring_dt_;           // 0 until the integrator plans or takes a step
   // per-atom neighbour buffers of the kernel sums (squared distances, masses, kernel values)
   std::vector<double> work_rsq_, work_mass_, work_kernel_;
   std::vector<int> work_index_;
 
+  void collect_requests();
   void grow_work_arrays();
   void reserve_work(int neighbours);    // the per-atom neighbour buffers
   void update_state();
+  void check_state();
+  void clear_pair_outputs();
+  void plan_first_step();
   template <class Kernel> void compute_density(const Kernel &);
+  template <class Kernel> [[noreturn]] void stop_on_smoothing_length(int i, double h_needed,
+                                                                     int neighbours);
   template <class Kernel, bool VELOCITY, bool DENSITY, bool PRESSURE>
   void compute_gradients(const Kernel &);
   int gradient_comm_size() const;

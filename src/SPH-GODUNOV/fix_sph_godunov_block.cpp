@@ -20,7 +20,7 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixSPHGodunovBlock::FixSPHGodunovBlock(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), frozen_density_(true), work_(nullptr), nmax_(0)
+    Fix(lmp, narg, arg), frozen_density_(1), work_(nullptr), nmax_(0)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -37,9 +37,9 @@ FixSPHGodunovBlock::FixSPHGodunovBlock(LAMMPS *lmp, int narg, char **arg) :
       }
     } else if (key == "density") {
       if (value == "fixed")
-        frozen_density_ = true;
+        frozen_density_ = 1;
       else if (value == "summation")
-        frozen_density_ = false;
+        frozen_density_ = 0;
       else
         error->all(FLERR, "Fix sph/godunov/block density must be fixed or summation, not {}",
                    value);
@@ -68,8 +68,7 @@ int FixSPHGodunovBlock::setmask()
 
 void FixSPHGodunovBlock::init()
 {
-  auto hub = FixSPHGodunov::find(lmp, "Fix sph/godunov/block");
-  if (frozen_density_) hub->freeze_state(groupbit);
+  FixSPHGodunov::find(lmp, "Fix sph/godunov/block");
 
   for (auto &c : velocity_) {
     if (c.variable.empty()) continue;
@@ -84,6 +83,16 @@ void FixSPHGodunovBlock::init()
       error->all(FLERR, "Fix sph/godunov/block: variable {} is neither equal- nor atom-style",
                  c.variable);
   }
+}
+
+/* ----------------------------------------------------------------------
+   the hub asks every fix at init whether its atoms keep their state
+------------------------------------------------------------------------- */
+
+void *FixSPHGodunovBlock::extract(const char *name, int &dim)
+{
+  dim = 0;
+  return strcmp(name, "sph_godunov_frozen_state") == 0 ? &frozen_density_ : nullptr;
 }
 
 /* ----------------------------------------------------------------------

@@ -27,6 +27,7 @@ class FixSPHGodunovBlock : public Fix {
   void setup_pre_exchange() override;
   void initial_integrate(int) override;
   void post_integrate() override;
+  void *extract(const char *, int &) override;
 
  private:
   enum class Source { Constant, EqualVariable, AtomVariable };
@@ -37,7 +38,7 @@ class FixSPHGodunovBlock : public Fix {
     int index = -1;
   };
   Component velocity_[3];
-  bool frozen_density_;
+  int frozen_density_;    // 1: the hub keeps the block's d_rho and d_h (density fixed)
   double *work_;
   int nmax_;
 

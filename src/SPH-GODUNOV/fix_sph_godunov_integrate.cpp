@@ -1,8 +1,6 @@
-// SPH-GODUNOV: fix sph/godunov/integrate (method-notes section 2, "The GSPH step").
+// SPH-GODUNOV: fix sph/godunov/integrate (docs/design.md, "Total energy of the GSPH step").
 
 #include "fix_sph_godunov_integrate.h"
-
-#include "fix_sph_godunov.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -23,6 +21,9 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 static constexpr double NO_LIMIT = std::numeric_limits<double>::infinity();
+// measured limits of stability (docs/fix_sph_godunov_integrate.rst): above them a warning
+static constexpr double CFL_STABLE = 0.8;
+static constexpr double VISCOUS_STABLE = 3.0;
 
 /* ---------------------------------------------------------------------- */
 
@@ -39,6 +40,14 @@ FixSPHGodunovIntegrate::FixSPHGodunovIntegrate(LAMMPS *lmp, int narg, char **arg
       const double number = utils::numeric(FLERR, value, false, lmp);
       if (number <= 0.0)
         error->all(FLERR, "Fix sph/godunov/integrate {} must be > 0, not {}", key, value);
+      if (key == "ccfl" && number > 1.0)
+        error->all(FLERR, "Fix sph/godunov/integrate ccfl must be <= 1, not {}: a signal would "
+                   "cross more than a smoothing length in one step", value);
+      if (comm->me == 0 && ((key == "ccfl" && number > CFL_STABLE) ||
+                            (key == "cvisc" && number > VISCOUS_STABLE)))
+        error->warning(FLERR, "Fix sph/godunov/integrate {} {} is above {}, the largest value "
+                       "measured stable; expect the run to blow up", key, value,
+                       key == "ccfl" ? CFL_STABLE : VISCOUS_STABLE);
       (key == "cvisc" ? cvisc_ : key == "ccfl" ? ccfl_ : dtmax_) = number;
     } else if (key == "until") {
       until_ = utils::numeric(FLERR, value, false, lmp);
@@ -77,18 +86,24 @@ void FixSPHGodunovIntegrate::init()
     error->all(FLERR, "Fix sph/godunov/integrate: group {} shares atoms with a fix "
                       "sph/godunov/block; block atoms must not be integrated as fluid",
                group->names[igroup]);
-  // a run that continues (also from a restart file) time-centres with the step it last took
-  if (last_dt_ > 0.0) hub_->set_centring_timestep(last_dt_);
 }
 
 void FixSPHGodunovIntegrate::setup(int)
 {
+  if (std::isfinite(until_) && comm->me == 0) {
+    const double now = current_time();
+    if (until_ < now - 1.0e-10 * std::max(std::fabs(until_), update->dt))
+      error->warning(FLERR, "Fix sph/godunov/integrate: until {} lies before the current time {}; "
+                     "the run takes no step", until_, now);
+  }
   set_timestep();
 }
 
 /* ----------------------------------------------------------------------
-   with a and de/dt at x^n: xdot* = v + dt/2 a; x += dt xdot*; v += dt a;
-   u += dt (de/dt - xdot* . a), which conserves the total energy exactly
+   with a = (f_sph + f_other)/m and de/dt at x^n: xdot* = v + dt/2 a;
+   x += dt xdot*; v += dt a; u += dt (de/dt - xdot* . a_sph). The kinetic
+   energy changes by dt xdot* . a, so KE + U changes by dt de/dt (zero summed
+   over the pairs) plus dt xdot* . a_other, the work of the other forces
 ------------------------------------------------------------------------- */
 
 void FixSPHGodunovIntegrate::initial_integrate(int)
@@ -96,23 +111,25 @@ void FixSPHGodunovIntegrate::initial_integrate(int)
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
+  double **f_sph = hub_->sph_force();
   int *mask = atom->mask;
   double *u = hub_->internal_energy();
   const double *dedt = hub_->energy_rate();
   const double dt = update->dt;
+  const bool evolve_u = hub_->evolves_internal_energy();
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double inv_mass = 1.0 / hub_->particle_mass(i);
-    double xdot_dot_a = 0.0;
+    double xdot_dot_asph = 0.0;
     for (int a = 0; a < 3; a++) {
       const double accel = f[i][a] * inv_mass;
       const double xdot = v[i][a] + 0.5 * dt * accel;
       x[i][a] += dt * xdot;
       v[i][a] += dt * accel;
-      xdot_dot_a += xdot * accel;
+      xdot_dot_asph += xdot * f_sph[i][a] * inv_mass;
     }
-    u[i] += dt * (dedt[i] - xdot_dot_a);
+    if (evolve_u) u[i] += dt * (dedt[i] - xdot_dot_asph);
   }
   last_dt_ = dt;
   hub_->set_centring_timestep(dt);
@@ -147,8 +164,32 @@ void FixSPHGodunovIntegrate::post_run()
 }
 
 /* ----------------------------------------------------------------------
-   dt = min(cvisc min h^2/nu, ccfl min h/v_sig, dtmax) for the next step,
-   shortened to land on the until time, where the run stops
+   dt = min(cvisc min h^2/nu, ccfl min h/v_sig, dtmax) (update->dt without
+   adapt or without any limit), shortened to land on the until time
+------------------------------------------------------------------------- */
+
+double FixSPHGodunovIntegrate::planned_step(double viscous_scale, double signal_scale) const
+{
+  double dt = update->dt;
+  if (adapt_) {
+    const double limit = std::min(std::min(cvisc_ * viscous_scale, ccfl_ * signal_scale), dtmax_);
+    if (std::isfinite(limit)) dt = limit;
+  }
+  if (std::isfinite(until_)) {
+    const double remaining = until_ - current_time();
+    if (remaining > 0.0) dt = std::min(dt, remaining);
+  }
+  return dt;
+}
+
+double FixSPHGodunovIntegrate::current_time() const
+{
+  return update->atime + (update->ntimestep - update->atimestep) * update->dt;
+}
+
+/* ----------------------------------------------------------------------
+   the step for the next step from the scales of the last force evaluation;
+   at the until time the run stops
 ------------------------------------------------------------------------- */
 
 void FixSPHGodunovIntegrate::set_timestep()
@@ -157,23 +198,19 @@ void FixSPHGodunovIntegrate::set_timestep()
   hub_->stability_scales(viscous, signal);
   dt_viscous_ = cvisc_ * viscous;
   dt_signal_ = ccfl_ * signal;
-  double dt = update->dt;
-  if (adapt_) {
-    const double limit = std::min(std::min(dt_viscous_, dt_signal_), dtmax_);
-    if (std::isfinite(limit)) dt = limit;
-  }
   if (std::isfinite(until_)) {
-    const double now = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+    const double now = current_time();
     const double remaining = until_ - now;
-    if (remaining <= 1.0e-10 * std::max(std::fabs(until_), dt)) {
-      if (comm->me == 0)
+    const double tiny = 1.0e-10 * std::max(std::fabs(until_), update->dt);
+    if (remaining <= tiny) {
+      if (comm->me == 0 && remaining >= -tiny)
         utils::logmesg(lmp, "Fix sph/godunov/integrate: reached time {} at step {}\n", now,
                        update->ntimestep);
       timer->force_timeout();
       return;
     }
-    dt = std::min(dt, remaining);
   }
+  const double dt = planned_step(viscous, signal);
   if (dt == update->dt) return;
 
   update->update_time();

@@ -1,7 +1,9 @@
 /* -*- c++ -*- -------------------------------------------------------------
    SPH-GODUNOV: fix sph/godunov/integrate, the GSPH step of Inutsuka (2002)
-   (method-notes section 2) for x, v and the internal energy, with the
-   timestep set every step from the stability limits of the pair styles.
+   for x, v and the internal energy (docs/design.md), with the timestep set
+   every step from the stability limits of the pair styles. The work of the
+   SPH pair forces is exchanged with u, that of every other force (fixes,
+   other pair styles) goes to the kinetic energy alone.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -13,11 +15,11 @@ FixStyle(sph/godunov/integrate,FixSPHGodunovIntegrate);
 #ifndef LMP_FIX_SPH_GODUNOV_INTEGRATE_H
 #define LMP_FIX_SPH_GODUNOV_INTEGRATE_H
 
-#include "fix.h"
+#include "fix_sph_godunov.h"
 
 namespace LAMMPS_NS {
 
-class FixSPHGodunovIntegrate : public Fix {
+class FixSPHGodunovIntegrate : public Fix, public FixSPHGodunov::StepPlanner {
  public:
   FixSPHGodunovIntegrate(class LAMMPS *, int, char **);
   int setmask() override;
@@ -30,6 +32,9 @@ class FixSPHGodunovIntegrate : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
 
+  double last_step() const override { return last_dt_; }
+  double planned_step(double viscous_scale, double signal_scale) const override;
+
  private:
   class FixSPHGodunov *hub_;
   double cvisc_, ccfl_, dtmax_;
@@ -39,6 +44,7 @@ class FixSPHGodunovIntegrate : public Fix {
   double last_dt_;                   // length of the last step taken, 0 before the first
 
   void set_timestep();
+  double current_time() const;
 };
 
 }    // namespace LAMMPS_NS

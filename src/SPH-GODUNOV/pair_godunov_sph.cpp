@@ -24,11 +24,15 @@ using SPHGodunov::FluidState;
 using SPHGodunov::SlopeLimiter;
 using SPHGodunov::VolumeInterpolation;
 
+// a pair closer than this fraction of its smaller smoothing length has no axis to solve a
+// Riemann problem on (x_i - x_j is round-off): it exchanges nothing, and is counted
+static constexpr double COINCIDENT_FRACTION = 1.0e-10;
+
 /* ---------------------------------------------------------------------- */
 
 PairGodunovSPH::PairGodunovSPH(LAMMPS *lmp) :
     PairSPHHydroBase(lmp, "godunov/sph"), order_(2), limiter_(SlopeLimiter::Inutsuka), volume_(VolumeInterpolation::Linear),
-    tolerance_(1.0e-6), max_iterations_(40), counts_{0.0, 0.0, 0.0, 0.0}
+    tolerance_(1.0e-6), max_iterations_(40), counts_{0.0, 0.0, 0.0, 0.0, 0.0}
 {
   nextra = NSAFEGUARDS;
   pvector = new double[nextra];
@@ -93,16 +97,17 @@ void PairGodunovSPH::settings(int narg, char **arg)
 
 /* ---------------------------------------------------------------------- */
 
-void PairGodunovSPH::init_style()
+void PairGodunovSPH::add_requests(FixSPHGodunov &hub)
 {
-  PairSPHHydroBase::init_style();
+  PairSPHHydroBase::add_requests(hub);
   if (order_ == 2) {
-    hub_->request_velocity_gradient(FixSPHGodunov::GradientForm::Symmetric,
-                                    "Pair style godunov/sph");
-    hub_->request_density_gradient();
-    hub_->request_pressure_gradient();
+    hub.request_velocity_gradient(FixSPHGodunov::GradientForm::Symmetric,
+                                  "Pair style godunov/sph");
+    hub.request_density_gradient();
+    hub.request_pressure_gradient();
+    hub.request_time_centring();
   }
-  if (volume_ == VolumeInterpolation::Cubic) hub_->request_density_gradient();
+  if (volume_ == VolumeInterpolation::Cubic) hub.request_density_gradient();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -152,7 +157,7 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
 {
   constexpr int DIM = Kernel::dimension;
   double **v = atom->v;
-  double **f = atom->f;
+  double **f = hub_->sph_force();    // the SPH forces alone; the hub adds them to atom->f
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double *rho = hub_->density();
@@ -182,6 +187,10 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
       const int j = work_index_[k];
       const double *del = &work_del_[3 * k];
       const double r = std::sqrt(work_rsq_[k]);
+      if (r <= COINCIDENT_FRACTION * std::min(h[i], h[j])) {
+        counts_[COINCIDENT] += 1.0;
+        continue;
+      }
       double e[3] = {0.0, 0.0, 0.0};
       for (int b = 0; b < DIM; b++) e[b] = del[b] / r;
 

@@ -25,13 +25,13 @@ class PairGodunovSPH : public PairSPHHydroBase {
   ~PairGodunovSPH() override;
   void compute(int, int) override;
   void settings(int, char **) override;
-  void init_style() override;
+  void add_requests(FixSPHGodunov &hub) override;
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
 
  private:
   // counters of the last force evaluation, global output through compute pair
-  enum Safeguard { NOT_CONVERGED, VACUUM, FLOORED, FIRST_ORDER, NSAFEGUARDS };
+  enum Safeguard { NOT_CONVERGED, VACUUM, FLOORED, FIRST_ORDER, COINCIDENT, NSAFEGUARDS };
 
   int order_;                            // 1: particle states, 2: reconstructed states
   SPHGodunov::SlopeLimiter limiter_;

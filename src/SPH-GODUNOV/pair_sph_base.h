@@ -7,6 +7,8 @@
 #ifndef LMP_PAIR_SPH_BASE_H
 #define LMP_PAIR_SPH_BASE_H
 
+#include "fix_sph_godunov.h"
+
 #include "atom.h"
 #include "neigh_list.h"
 #include "pair.h"
@@ -16,9 +18,7 @@
 
 namespace LAMMPS_NS {
 
-class FixSPHGodunov;
-
-class PairSPHBase : public Pair {
+class PairSPHBase : public Pair, public FixSPHGodunov::Client {
  public:
   PairSPHBase(class LAMMPS *, const char *style, const char *parameter);
   ~PairSPHBase() override;

@@ -28,10 +28,9 @@ void PairSPHHydroBase::check_parameter(double value, const char *text)
   if (value <= 1.0) error->all(FLERR, "Pair coeff for {}: gamma must be > 1, not {}", style_, text);
 }
 
-void PairSPHHydroBase::init_style()
+void PairSPHHydroBase::add_requests(FixSPHGodunov &hub)
 {
-  PairSPHBase::init_style();
-  hub_->set_pressure_source(this, ("Pair style " + style_).c_str());
+  hub.set_pressure_source(this, ("Pair style " + style_).c_str());
 }
 
 /* ----------------------------------------------------------------------

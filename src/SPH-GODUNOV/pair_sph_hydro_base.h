@@ -15,10 +15,11 @@ namespace LAMMPS_NS {
 class PairSPHHydroBase : public PairSPHBase, public FixSPHGodunov::PressureSource {
  public:
   PairSPHHydroBase(class LAMMPS *, const char *style);
-  void init_style() override;
+  void add_requests(FixSPHGodunov &hub) override;
 
   void pressure_and_sound_speed(int n, const double *rho, const double *u, double *p,
                                 double *c) override;
+  bool uses_internal_energy() const override { return isothermal_cs_ == 0.0; }
 
  protected:
   double isothermal_cs_;    // > 0: isothermal gas with this sound speed, no energy equation

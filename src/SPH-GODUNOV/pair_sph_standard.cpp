@@ -65,7 +65,7 @@ template <class Kernel, bool ENERGY> void PairSPHStandard::add_hydro_forces(cons
 {
   constexpr int DIM = Kernel::dimension;
   double **v = atom->v;
-  double **f = atom->f;
+  double **f = hub_->sph_force();    // the SPH forces alone; the hub adds them to atom->f
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double *rho = hub_->density();

@@ -116,11 +116,15 @@ void PairSPHViscousDoubleSum::check_parameter(double value, const char *text)
 
 /* ---------------------------------------------------------------------- */
 
+void PairSPHViscousDoubleSum::add_requests(FixSPHGodunov &hub)
+{
+  hub.request_velocity_gradient(static_cast<FixSPHGodunov::GradientForm>(gradient_form_),
+                                "Pair style sph/viscous/double-sum");
+}
+
 void PairSPHViscousDoubleSum::init_style()
 {
   PairSPHBase::init_style();
-  hub_->request_velocity_gradient(static_cast<FixSPHGodunov::GradientForm>(gradient_form_),
-                                  "Pair style sph/viscous/double-sum");
   if (!nu_variable_.empty()) {
     nu_variable_index_ = input->variable->find(nu_variable_.c_str());
     if (nu_variable_index_ < 0)
@@ -249,7 +253,7 @@ template <class Kernel> void PairSPHViscousDoubleSum::add_viscous_forces(const K
 {
   constexpr int DIM = Kernel::dimension;
   double **v = atom->v;
-  double **f = atom->f;
+  double **f = hub_->sph_force();    // the SPH forces alone; the hub adds them to atom->f
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double *rho = hub_->density();

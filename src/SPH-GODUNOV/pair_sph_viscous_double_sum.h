@@ -25,6 +25,7 @@ class PairSPHViscousDoubleSum : public PairSPHBase {
   void compute(int, int) override;
   void settings(int, char **) override;
   void init_style() override;
+  void add_requests(FixSPHGodunov &hub) override;
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;

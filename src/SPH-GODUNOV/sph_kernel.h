@@ -26,33 +26,42 @@ inline double inverse_power(double h, int dim)
   return dim == 1 ? inv : (dim == 2 ? inv * inv : inv * inv * inv);
 }
 
-/// Gaussian of Inutsuka (2002) eq. (12): W = (1/(h sqrt(pi)))^d exp(-r^2/h^2), cut at r = 3h
-/// and divided by the mass fraction inside 3h so that it stays normalised.
+/// Gaussian of Inutsuka (2002) eq. (12), W = (1/(h sqrt(pi)))^d exp(-r^2/h^2), cut at r = 3h
+/// and shifted down by its value there, so that W is continuous at the edge of its support:
+/// W = A h^-d (exp(-q^2) - exp(-9)) for q = r/h < 3, with A normalising it to 1. Without the
+/// shift the summation density jumps by m W(3h) whenever a neighbour crosses the support, and
+/// the smoothing-length iteration cycles instead of converging (docs/design.md).
 template <int DIM> struct GaussianKernel {
   static constexpr int dimension = DIM;
   static constexpr double support = 3.0;
 
+  /// A = 1 / (pi^(d/2) (mass fraction of the Gaussian inside 3h) - exp(-9) (volume of the
+  /// support in units of h^d))
   static double normalisation()
   {
     const double r = support;
     const double inside = DIM == 1 ? std::erf(r)
         : DIM == 2              ? 1.0 - std::exp(-r * r)
                                 : std::erf(r) - 2.0 * r / std::sqrt(M_PI) * std::exp(-r * r);
-    return std::pow(M_PI, -0.5 * DIM) / inside;
+    const double ball = DIM == 1 ? 2.0 * r : (DIM == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r);
+    return 1.0 / (std::pow(M_PI, 0.5 * DIM) * inside - std::exp(-r * r) * ball);
   }
 
   static inline const double norm = normalisation();
+  static inline const double edge = std::exp(-support * support);    // exp(-q^2) at q = 3
 
   static double value(double rsq, double h)
   {
     const double qsq = rsq / (h * h);
     if (qsq >= support * support) return 0.0;
-    return norm * inverse_power(h, DIM) * std::exp(-qsq);
+    return norm * inverse_power(h, DIM) * (std::exp(-qsq) - edge);
   }
 
   static double gradient_factor(double rsq, double h)
   {
-    return -2.0 / (h * h) * value(rsq, h);
+    const double qsq = rsq / (h * h);
+    if (qsq >= support * support) return 0.0;
+    return -2.0 / (h * h) * norm * inverse_power(h, DIM) * std::exp(-qsq);
   }
 
   /// value() for n squared distances at one h (w may not alias rsq)
@@ -61,15 +70,17 @@ template <int DIM> struct GaussianKernel {
     const double inv_h2 = 1.0 / (h * h), amplitude = norm * inverse_power(h, DIM);
     for (int k = 0; k < n; ++k) w[k] = rsq[k] * inv_h2;
     exp_negative_in_place(w, n);
-    for (int k = 0; k < n; ++k) w[k] = rsq[k] * inv_h2 < support * support ? amplitude * w[k] : 0.0;
+    for (int k = 0; k < n; ++k)
+      w[k] = rsq[k] * inv_h2 < support * support ? amplitude * (w[k] - edge) : 0.0;
   }
 
   /// gradient_factor() for n squared distances at one h
   static void gradient_factors(const double *rsq, int n, double h, double *f)
   {
-    values(rsq, n, h, f);
-    const double scale = -2.0 / (h * h);
-    for (int k = 0; k < n; ++k) f[k] *= scale;
+    const double inv_h2 = 1.0 / (h * h), amplitude = -2.0 * inv_h2 * norm * inverse_power(h, DIM);
+    for (int k = 0; k < n; ++k) f[k] = rsq[k] * inv_h2;
+    exp_negative_in_place(f, n);
+    for (int k = 0; k < n; ++k) f[k] = rsq[k] * inv_h2 < support * support ? amplitude * f[k] : 0.0;
   }
 
   /// gradient_factor() for n squared distances, each with its own h
