@@ -68,25 +68,6 @@ def test_isothermal_option_skips_the_energy_equation(lmp):
     assert np.abs(per_atom(lmp, "f")).max() > 0.0
 
 
-@pytest.mark.parametrize("commands, message", [
-    ("pair_style godunov/sph order 3", "order must be 1 or 2, not 3"),
-    ("pair_style godunov/sph volume quartic", "volume must be linear, cubic or point, not quartic"),
-    ("pair_style godunov/sph limiter none", "limiter must be inutsuka, pairwise or minmod, not none"),
-    ("pair_style godunov/sph tolerance 0.5", "tolerance must be in (0, 0.1), not 0.5"),
-    ("pair_style godunov/sph iterations 0", "iterations must be >= 1, not 0"),
-    ("pair_style godunov/sph isothermal -1", "isothermal sound speed must be > 0, not -1"),
-    ("pair_style godunov/sph\npair_coeff * * 0.9", "gamma must be > 1, not 0.9"),
-    ("pair_style godunov/sph\npair_coeff * *", "takes I J gamma, got 2 arguments"),
-    ("pair_style sph/standard alpha -1", "alpha must be >= 0, not -1"),
-    ("pair_style sph/standard gamma 1.4", "Unknown pair style sph/standard keyword: gamma"),
-])
-def test_bad_arguments(lmp, commands, message):
-    periodic_lattice(lmp, 8)
-    with pytest.raises(Exception) as caught:
-        lmp.commands_string(commands)
-    assert message in str(caught.value), str(caught.value)
-
-
 # measured: second-order GSPH and first-order GSPH continue to the last bit; isothermal and
 # standard SPH to 6.7e-16 in v and 4.4e-16 in u (= 2.5, summation order of the rebuilt ghosts); pair settings, gamma and c_s come from the pair's restart data, the step
 # length second-order states are time-centred with from the integrator's (without it, second

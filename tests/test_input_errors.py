@@ -1,17 +1,9 @@
-"""Bad input stops with a LAMMPS error that names the command and the value, never a crash."""
+"""Bad input stops with a LAMMPS error that names the command and the value, never a crash:
+one table of (set-up, input, expected message), to grow with every new case."""
 
 import pytest
 
-from conftest import periodic_lattice
-
-
-def expect_error(lmp, commands, message):
-    with pytest.raises(Exception) as caught:
-        lmp.commands_string(commands)
-    assert message in str(caught.value), str(caught.value)
-
-
-PAIR = "pair_style sph/viscous/double-sum\npair_coeff * * 0.1\n"
+from conftest import lattice_commands
 
 # 20 random atoms in a 2d box, no SPH styles yet
 RANDOM_ATOMS = """
@@ -25,95 +17,115 @@ create_atoms 1 random 20 4711 box
 mass 1 1.0
 """
 
-
-@pytest.mark.parametrize("commands, message", [
-    ("pair_style sph/viscous/double-sum\npair_coeff * * -0.1",
-     "kinematic viscosity must be >= 0, not -0.1"),
-    ("pair_style sph/viscous/double-sum\npair_coeff * *", "takes I J nu, got 2 arguments"),
-    ("pair_style sph/viscous/double-sum gradient", "Illegal pair_style sph/viscous/double-sum gradient"),
-    ("pair_style sph/viscous/double-sum colour red", "Unknown pair style sph/viscous/double-sum keyword: colour"),
-    ("pair_style sph/viscous/double-sum volume cubic", "volume must be linear or point, not cubic"),
-    ("pair_style sph/viscous/double-sum nu 0.3", "nu takes an atom-style variable v_name, not 0.3"),
-    ("fix int all sph/godunov/integrate cvisc -1", "cvisc must be > 0, not -1"),
-    ("fix int all sph/godunov/integrate speed 2", "Unknown fix sph/godunov/integrate keyword: speed"),
-    ("fix b all sph/godunov/block vz 0.1", "vz must be 0 in a 2d simulation"),
-    ("fix b all sph/godunov/block density none", "density must be fixed or summation, not none"),
-])
-def test_bad_arguments(lmp, commands, message):
-    periodic_lattice(lmp, 8)
-    expect_error(lmp, commands, message)
-
-
-@pytest.mark.parametrize("commands, message", [
-    ("fix s all sph/godunov", "requires the cutoff keyword"),
-    ("fix s all sph/godunov cutoff", "Illegal fix sph/godunov cutoff"),
-    ("fix s all sph/godunov cutoff 0.1 kernel cubic", "kernel must be gaussian or spline, not cubic"),
-    ("fix s all sph/godunov cutoff -0.1", "cutoff must be > 0, not -0.1"),
-    ("group half id <= 10\nfix s half sph/godunov cutoff 0.1", "must use group all, not half"),
-])
-def test_bad_hub_arguments(lmp, commands, message):
-    lmp.commands_string(RANDOM_ATOMS)
-    expect_error(lmp, commands, message)
-
-
-def test_smoothing_length_beyond_cutoff(lmp):
-    periodic_lattice(lmp, 16)
-    # h = 2 dx needs a support of 3 sqrt(2) 2 dx = 0.53 > the cutoff 0.27 of eta = 1
-    expect_error(lmp, "fix sph all sph/godunov cutoff 0.27 eta 2.0\n" + PAIR + "run 0",
-                 "raise the cutoff of fix sph/godunov")
-
-
-def test_pair_style_without_hub(lmp):
-    lmp.commands_string(RANDOM_ATOMS)
-    expect_error(lmp, PAIR + "run 0", "Pair style sph/viscous/double-sum requires fix sph/godunov")
-
-
-def test_integrator_without_hub(lmp):
-    lmp.commands_string(RANDOM_ATOMS + "pair_style zero 0.1\npair_coeff * *\n"
-                        "fix int all sph/godunov/integrate\n")
-    expect_error(lmp, "run 0", "Fix sph/godunov/integrate requires fix sph/godunov")
-
-
-def test_ghost_velocities_required(lmp):
-    periodic_lattice(lmp, 8)
-    expect_error(lmp, "comm_modify vel no\n" + PAIR + "run 0", "use comm_modify vel yes")
-
-
-def test_unknown_and_wrong_nu_variable(lmp):
-    periodic_lattice(lmp, 8)
-    expect_error(lmp, "pair_style sph/viscous/double-sum nu v_missing\npair_coeff * * 0.1\nrun 0",
-                 "variable missing for nu does not exist")
-    expect_error(lmp, "variable c equal 0.1\npair_style sph/viscous/double-sum nu v_c\n"
-                      "pair_coeff * * 0.1\nrun 0", "variable c for nu is not atom-style")
-
-
-def test_negative_nu_from_variable(lmp):
-    periodic_lattice(lmp, 8)
-    expect_error(lmp, "variable nuv atom 0.1-x\npair_style sph/viscous/double-sum nu v_nuv\n"
-                      "pair_coeff * * 0.1\nrun 0", "it must be >= 0")
-
-
-def test_pair_coeff_must_name_one_type(lmp):
-    lmp.commands_string("""
+SETUPS = {
+    "box": RANDOM_ATOMS,                                  # atoms, no SPH styles
+    "hub": lattice_commands(8),                           # an 8 x 8 lattice and fix sph/godunov
+    "two types": """
         units lj
         dimension 2
         atom_style atomic
         region box block 0 1 0 1 -0.5 0.5
         create_box 2 box
         fix s all sph/godunov cutoff 0.1
-    """)
-    expect_error(lmp, "pair_style sph/viscous/double-sum\npair_coeff 1 2 0.1",
-                 "I and J must name the same types, not 1 2")
+    """,
+}
+
+VISCOUS = "pair_style sph/viscous/double-sum\npair_coeff * * 0.1\n"
+GODUNOV = "pair_style godunov/sph\npair_coeff * * 1.4\nset group all d_u 2.5\n"
+
+ERRORS = [
+    # ---- fix sph/godunov -----------------------------------------------------------
+    ("box", "fix s all sph/godunov", "requires the cutoff keyword"),
+    ("box", "fix s all sph/godunov cutoff", "Illegal fix sph/godunov cutoff"),
+    ("box", "fix s all sph/godunov cutoff 0.1 kernel cubic", "kernel must be gaussian or spline, not cubic"),
+    ("box", "fix s all sph/godunov cutoff -0.1", "cutoff must be > 0, not -0.1"),
+    ("box", "group half id <= 10\nfix s half sph/godunov cutoff 0.1", "must use group all, not half"),
+    ("box", "fix s all sph/godunov cutoff 0.1 eta 0", "eta must be > 0, not 0"),
+    ("box", "fix s all sph/godunov cutoff 0.1 eta 0.5",
+     "eta 0.5 is too small for the gaussian kernel in 2d: it must be > 0.5645"),
+    ("box", "fix s all sph/godunov cutoff 0.1 kernel spline eta 0.6",
+     "eta 0.6 is too small for the spline kernel in 2d: it must be > 0.6743"),
+    ("box", "fix s all sph/godunov cutoff 0.1 htol 0.5", "htol must be in (0, 0.1), not 0.5"),
+    ("box", "fix s all sph/godunov cutoff 0.1 hiter 0", "hiter must be >= 1, not 0"),
+    ("box", "fix s all sph/godunov cutoff 0.1 colour red", "Unknown fix sph/godunov keyword: colour"),
+    ("box", "fix s all sph/godunov cutoff 0.1 mutual maybe", "Expected boolean parameter instead of 'maybe'"),
+    ("hub", "fix other all sph/godunov cutoff 0.5\n" + VISCOUS + "run 0", "more than one fix sph/godunov"),
+    ("hub", "comm_modify vel no\n" + VISCOUS + "run 0", "use comm_modify vel yes"),
+    ("hub", "pair_style lj/cut 0.6\npair_coeff * * 1 0.01\nrun 0",
+     "pair style lj/cut has no style of SPH-GODUNOV"),
+    ("hub", GODUNOV + "minimize 1e-4 1e-6 10 100", "Fix sph/godunov does not support minimize"),
+    ("hub", GODUNOV + "set atom 5 d_u -0.5\nrun 0", "atom 5 has internal energy d_u = -0.5 < 0 at step 0"),
+    ("hub", VISCOUS + "fix wall all sph/godunov/block vx 0.0\nrun 0", "keeps its density but has d_rho = 0"),
+    # ---- pair_style sph/viscous/double-sum -----------------------------------------
+    ("hub", "pair_style sph/viscous/double-sum\npair_coeff * * -0.1", "kinematic viscosity must be >= 0, not -0.1"),
+    ("hub", "pair_style sph/viscous/double-sum\npair_coeff * *", "takes I J nu, got 2 arguments"),
+    ("hub", "pair_style sph/viscous/double-sum gradient", "Illegal pair_style sph/viscous/double-sum gradient"),
+    ("hub", "pair_style sph/viscous/double-sum gradient both", "gradient must be symmetric or nonsymmetric, not both"),
+    ("hub", "pair_style sph/viscous/double-sum colour red", "Unknown pair style sph/viscous/double-sum keyword: colour"),
+    ("hub", "pair_style sph/viscous/double-sum volume cubic", "volume must be linear or point, not cubic"),
+    ("hub", "pair_style sph/viscous/double-sum viscosity harmonic", "viscosity must be local or smoothed, not harmonic"),
+    ("hub", "pair_style sph/viscous/double-sum trace 2d", "trace must be 3d or dim, not 2d"),
+    ("hub", "pair_style sph/viscous/double-sum nu 0.3", "nu takes an atom-style variable v_name, not 0.3"),
+    ("hub", "pair_style sph/viscous/double-sum nu v_missing\npair_coeff * * 0.1\nrun 0",
+     "variable missing for nu does not exist"),
+    ("hub", "variable c equal 0.1\npair_style sph/viscous/double-sum nu v_c\npair_coeff * * 0.1\nrun 0",
+     "variable c for nu is not atom-style"),
+    ("hub", "variable nuv atom 0.1-x\npair_style sph/viscous/double-sum nu v_nuv\npair_coeff * * 0.1\nrun 0",
+     "it must be >= 0"),
+    ("box", VISCOUS + "run 0", "Pair style sph/viscous/double-sum requires fix sph/godunov"),
+    ("two types", "pair_style sph/viscous/double-sum\npair_coeff 1 2 0.1", "I and J must name the same types, not 1 2"),
+    # ---- pair_style godunov/sph and sph/standard -------------------------------------
+    ("hub", "pair_style godunov/sph order 3", "order must be 1 or 2, not 3"),
+    ("hub", "pair_style godunov/sph volume quartic", "volume must be linear, cubic or point, not quartic"),
+    ("hub", "pair_style godunov/sph limiter none", "limiter must be inutsuka, pairwise or minmod, not none"),
+    ("hub", "pair_style godunov/sph tolerance 0.5", "tolerance must be in (0, 0.1), not 0.5"),
+    ("hub", "pair_style godunov/sph iterations 0", "iterations must be >= 1, not 0"),
+    ("hub", "pair_style godunov/sph isothermal -1", "isothermal sound speed must be > 0, not -1"),
+    ("hub", "pair_style godunov/sph\npair_coeff * * 0.9", "gamma must be > 1, not 0.9"),
+    ("hub", "pair_style godunov/sph\npair_coeff * *", "takes I J gamma, got 2 arguments"),
+    ("hub", "pair_style godunov/sph speed 2", "Unknown pair style godunov/sph keyword: speed"),
+    ("hub", "pair_style sph/standard alpha -1", "alpha must be >= 0, not -1"),
+    ("hub", "pair_style sph/standard gamma 1.4", "Unknown pair style sph/standard keyword: gamma"),
+    ("hub", "pair_style hybrid/overlay godunov/sph sph/standard\npair_coeff * * godunov/sph 1.4\n"
+            "pair_coeff * * sph/standard 1.4\nrun 0",
+     "another hydrodynamic pair style in force already gives fix sph/godunov its equation of state"),
+    ("hub", "pair_style hybrid/overlay godunov/sph sph/viscous/double-sum gradient nonsymmetric\n"
+            "pair_coeff * * godunov/sph 1.4\npair_coeff * * sph/viscous/double-sum 0.1\n"
+            "set group all d_u 2.5\nrun 0",
+     "Pair style sph/viscous/double-sum needs the nonsymmetric one (eq. 16) of the velocity "
+     "gradient, another pair style in force needs the symmetric one (eq. 15)"),
+    # ---- fix sph/godunov/integrate -----------------------------------------------------
+    ("hub", "fix int all sph/godunov/integrate cvisc -1", "cvisc must be > 0, not -1"),
+    ("hub", "fix int all sph/godunov/integrate dtmax 0", "dtmax must be > 0, not 0"),
+    ("hub", "fix int all sph/godunov/integrate ccfl 1.5", "ccfl must be <= 1, not 1.5"),
+    ("hub", "fix int all sph/godunov/integrate speed 2", "Unknown fix sph/godunov/integrate keyword: speed"),
+    ("hub", "fix int all sph/godunov/integrate adapt perhaps", "Expected boolean parameter instead of 'perhaps'"),
+    ("hub", "fix int all sph/godunov/integrate until soon", "Expected floating point parameter instead of 'soon'"),
+    ("box", "pair_style zero 0.1\npair_coeff * *\nfix int all sph/godunov/integrate\nrun 0",
+     "Fix sph/godunov/integrate requires fix sph/godunov"),
+    ("hub", VISCOUS + "fix int all sph/godunov/integrate\nfix wall all sph/godunov/block vx 0.0\n"
+            "set group all d_rho 1.0\nrun 0", "block atoms must not be integrated as fluid"),
+    # ---- fix sph/godunov/block ---------------------------------------------------------
+    ("hub", "fix b all sph/godunov/block vz 0.1", "vz must be 0 in a 2d simulation"),
+    ("hub", "fix b all sph/godunov/block density none", "density must be fixed or summation, not none"),
+    ("hub", "fix b all sph/godunov/block colour red", "Unknown fix sph/godunov/block keyword: colour"),
+    ("hub", VISCOUS + "fix b all sph/godunov/block vx v_nothing\nset group all d_rho 1.0\nrun 0",
+     "Fix sph/godunov/block: variable nothing does not exist"),
+    ("hub", VISCOUS + "variable s string abc\nfix b all sph/godunov/block vx v_s\nset group all d_rho 1.0\n"
+            "run 0", "variable s is neither equal- nor atom-style"),
+    ("box", "pair_style zero 0.1\npair_coeff * *\nfix b all sph/godunov/block vx 0.0\nrun 0",
+     "Fix sph/godunov/block requires fix sph/godunov"),
+    # ---- the smoothing length --------------------------------------------------------
+    ("hub", "unfix sph\nfix sph all sph/godunov cutoff 0.27 eta 2.0\n" + VISCOUS + "run 0",
+     "raise the cutoff of fix sph/godunov"),
+]
 
 
-def test_block_atoms_are_not_fluid(lmp):
-    periodic_lattice(lmp, 8)
-    expect_error(lmp, PAIR + "fix int all sph/godunov/integrate\n"
-                      "fix wall all sph/godunov/block vx 0.0\nset group all d_rho 1.0\nrun 0",
-                 "block atoms must not be integrated as fluid")
+@pytest.mark.parametrize("setup, commands, message", ERRORS,
+                         ids=[f"{k}: {row[1].splitlines()[0][:40]}" for k, row in enumerate(ERRORS)])
+def test_bad_input_is_named(lmp, setup, commands, message):
+    lmp.commands_string(SETUPS[setup])
+    with pytest.raises(Exception) as caught:
+        lmp.commands_string(commands)
+    assert message in str(caught.value), str(caught.value)
 
-
-def test_frozen_block_needs_a_density(lmp):
-    periodic_lattice(lmp, 8)
-    expect_error(lmp, PAIR + "fix wall all sph/godunov/block vx 0.0\nrun 0",
-                 "keeps its density but has d_rho = 0")

@@ -47,7 +47,8 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     pressure_(nullptr), sound_speed_(nullptr), gradient_requested_(false),
     density_gradient_requested_(false), pressure_gradient_requested_(false),
     time_centring_requested_(false), gradient_form_(GradientForm::Symmetric),
-    pressure_source_(nullptr), planner_(nullptr), nmax_(0), nmax_gradient_(0), nmax_hydro_(0),
+    pressure_source_(nullptr), planner_(nullptr), nmax_(0), nmax_velocity_gradient_(0),
+    nmax_density_gradient_(0), nmax_pressure_gradient_(0), nmax_hydro_(0),
     comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), viscous_scale_local_(0.0),
     signal_scale_local_(0.0), last_iterations_(0), mean_iterations_(0.0), centring_dt_(0.0)
 {
@@ -250,10 +251,7 @@ void FixSPHGodunov::init()
   if (!comm->ghost_velocity)
     error->all(FLERR, "Fix sph/godunov requires ghost velocities: use comm_modify vel yes");
   if (!force->pair) error->all(FLERR, "Fix sph/godunov requires a pair style of SPH-GODUNOV");
-  if (force->pair->cutforce < cutoff_)
-    error->all(FLERR, "Fix sph/godunov cutoff {} exceeds the pair cutoff {}", cutoff_,
-               force->pair->cutforce);
-  collect_requests();
+  collect_requests();    // the SPH styles' cutoff is this fix's, so the pair cutoff covers it
   neighbor->add_request(this, NeighConst::REQ_FULL);
 }
 
@@ -699,26 +697,29 @@ void FixSPHGodunov::reserve_work(int neighbours)
 
 void FixSPHGodunov::grow_work_arrays()
 {
-  if (atom->nmax > nmax_) {
-    nmax_ = atom->nmax;
+  const int nmax = atom->nmax;
+  if (nmax > nmax_) {
+    nmax_ = nmax;
     memory->grow(energy_rate_, nmax_, "sphgodunov:energy_rate");
     memory->grow(sph_force_, nmax_, 3, "sphgodunov:sph_force");
     vector_atom = energy_rate_;
   }
-  // gradients and pressures cost memory only in runs whose pair styles asked for them
-  if ((gradient_requested_ || density_gradient_requested_ || pressure_gradient_requested_) &&
-      atom->nmax > nmax_gradient_) {
-    nmax_gradient_ = atom->nmax;
-    if (gradient_requested_)
-      memory->grow(velocity_gradient_, nmax_gradient_, GRADIENT_COMPONENTS,
-                   "sphgodunov:velocity_gradient");
-    if (density_gradient_requested_)
-      memory->grow(density_gradient_, nmax_gradient_, 3, "sphgodunov:density_gradient");
-    if (pressure_gradient_requested_)
-      memory->grow(pressure_gradient_, nmax_gradient_, 3, "sphgodunov:pressure_gradient");
-  }
-  if (pressure_source_ && atom->nmax > nmax_hydro_) {
-    nmax_hydro_ = atom->nmax;
+  // gradients and pressures cost memory only in runs whose pair styles ask for them; each
+  // array has its own size, as the requests change when pair styles are redefined
+  auto grow = [&](bool requested, double **&array, int &size, int columns, const char *name) {
+    if (requested && nmax > size) {
+      size = nmax;
+      memory->grow(array, size, columns, name);
+    }
+  };
+  grow(gradient_requested_, velocity_gradient_, nmax_velocity_gradient_, GRADIENT_COMPONENTS,
+       "sphgodunov:velocity_gradient");
+  grow(density_gradient_requested_, density_gradient_, nmax_density_gradient_, 3,
+       "sphgodunov:density_gradient");
+  grow(pressure_gradient_requested_, pressure_gradient_, nmax_pressure_gradient_, 3,
+       "sphgodunov:pressure_gradient");
+  if (pressure_source_ && nmax > nmax_hydro_) {
+    nmax_hydro_ = nmax;
     memory->grow(pressure_, nmax_hydro_, "sphgodunov:pressure");
     memory->grow(sound_speed_, nmax_hydro_, "sphgodunov:sound_speed");
   }
@@ -846,6 +847,7 @@ void FixSPHGodunov::unpack_reverse_comm(int n, int *list, double *buf)
 
 double FixSPHGodunov::memory_usage()
 {
-  return (4.0 * nmax_ + (double) nmax_gradient_ * (GRADIENT_COMPONENTS + 6) +
-          2.0 * nmax_hydro_) * sizeof(double);
+  return (4.0 * nmax_ + (double) GRADIENT_COMPONENTS * nmax_velocity_gradient_ +
+          3.0 * (nmax_density_gradient_ + nmax_pressure_gradient_) + 2.0 * nmax_hydro_) *
+      sizeof(double);
 }

@@ -160,7 +160,8 @@ class FixSPHGodunov : public Fix {
   GradientForm gradient_form_;
   PressureSource *pressure_source_;
   StepPlanner *planner_;
-  int nmax_, nmax_gradient_, nmax_hydro_;
+  int nmax_, nmax_velocity_gradient_, nmax_density_gradient_, nmax_pressure_gradient_;
+  int nmax_hydro_;
   CommStage comm_stage_;
   class NeighList *list_;
 

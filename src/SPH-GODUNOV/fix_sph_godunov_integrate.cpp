@@ -21,8 +21,8 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 static constexpr double NO_LIMIT = std::numeric_limits<double>::infinity();
-// measured limits of stability (docs/fix_sph_godunov_integrate.rst): above them a warning
-static constexpr double CFL_STABLE = 0.8;
+// the largest cvisc measured stable (a noisy decaying shear, docs/fix_sph_godunov_integrate.rst);
+// ccfl is stable up to 1 on the Sod tube, the strong blast and the Mach-10 collision
 static constexpr double VISCOUS_STABLE = 3.0;
 
 /* ---------------------------------------------------------------------- */
@@ -43,11 +43,9 @@ FixSPHGodunovIntegrate::FixSPHGodunovIntegrate(LAMMPS *lmp, int narg, char **arg
       if (key == "ccfl" && number > 1.0)
         error->all(FLERR, "Fix sph/godunov/integrate ccfl must be <= 1, not {}: a signal would "
                    "cross more than a smoothing length in one step", value);
-      if (comm->me == 0 && ((key == "ccfl" && number > CFL_STABLE) ||
-                            (key == "cvisc" && number > VISCOUS_STABLE)))
-        error->warning(FLERR, "Fix sph/godunov/integrate {} {} is above {}, the largest value "
-                       "measured stable; expect the run to blow up", key, value,
-                       key == "ccfl" ? CFL_STABLE : VISCOUS_STABLE);
+      if (key == "cvisc" && number > VISCOUS_STABLE && comm->me == 0)
+        error->warning(FLERR, "Fix sph/godunov/integrate cvisc {} is above {}, the largest value "
+                       "measured stable; expect the run to blow up", value, VISCOUS_STABLE);
       (key == "cvisc" ? cvisc_ : key == "ccfl" ? ccfl_ : dtmax_) = number;
     } else if (key == "until") {
       until_ = utils::numeric(FLERR, value, false, lmp);

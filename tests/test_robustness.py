@@ -1,0 +1,357 @@
+"""Inputs users really write: pair styles redefined between runs, fixes removed, minimize, two
+particles at one place, NaN or negative state, isolated particles and free surfaces, a kernel
+too narrow, a hub without SPH pair styles or an integrator that is not ours, the input's
+timestep, restarts under another ID, external forces and the internal energy."""
+
+import os
+
+import numpy as np
+import pytest
+
+from conftest import EXAMPLES, energy_rate, lattice_commands, per_atom, run_lmp
+from lammps import lammps
+from test_godunov_acoustic import wave_setup
+
+
+def fresh():
+    return lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+
+
+def expect_error(lmp, commands, message):
+    with pytest.raises(Exception) as caught:
+        lmp.commands_string(commands)
+    assert message in str(caught.value), str(caught.value)
+
+
+SHEAR = "variable vx atom 0.2*sin(2*PI*y)\nvelocity all set v_vx 0.05 0 units box\nset group all d_u 2.5\n"
+STYLES = {
+    "godunov": "pair_style godunov/sph order 2\npair_coeff * * 1.4\n",
+    "standard": "pair_style sph/standard\npair_coeff * * 1.4\n",
+    "viscous": "pair_style sph/viscous/double-sum\npair_coeff * * 0.1\n",
+    "viscous nonsymmetric": "pair_style sph/viscous/double-sum gradient nonsymmetric\npair_coeff * * 0.1\n",
+}
+
+
+def forces_after(first, second):
+    """f and de/dt of run 0 with pair style `second`, after a run 0 with `first` (or fresh)."""
+    lmp = fresh()
+    lmp.commands_string(lattice_commands(16, eta=1.2, margin=1.3) + SHEAR)
+    lmp.command("displace_atoms all random 0.01 0.01 0 4471 units box")
+    if first:
+        lmp.commands_string(STYLES[first] + "run 0")
+    lmp.commands_string(STYLES[second] + "run 0")
+    result = per_atom(lmp, "f"), energy_rate(lmp)
+    lmp.close()
+    return result
+
+
+# Before the hub took its requests afresh at every init: godunov -> viscous segfaulted,
+# godunov -> standard stopped with a false "another pair style already gives ... equation of
+# state", viscous nonsymmetric -> godunov with a false "other velocity-gradient form".
+@pytest.mark.parametrize("first, second", [("godunov", "viscous"), ("godunov", "standard"),
+                                           ("viscous nonsymmetric", "godunov"),
+                                           ("viscous", "godunov")])
+def test_redefined_pair_style_computes_as_if_it_were_the_first(first, second):
+    force, dedt = forces_after(first, second)
+    force_fresh, dedt_fresh = forces_after(None, second)
+    # measured: identical to the last bit
+    assert np.abs(force).max() > 0.0
+    assert np.array_equal(force, force_fresh) and np.array_equal(dedt, dedt_fresh)
+
+
+def test_unfix_block_releases_its_atoms():
+    # Given a block that keeps d_rho = 2 (twice the lattice's), when it is removed, then its
+    # atoms get the summation density again (measured 0.99982 .. 1.00000)
+    lmp = fresh()
+    lmp.commands_string(lattice_commands(16) + STYLES["viscous"] + """
+        region low block INF INF 0 0.25 INF INF units box
+        group low region low
+        set group low d_rho 2.0
+        fix wall low sph/godunov/block vx 0.0
+        run 0
+    """)
+    low = per_atom(lmp, "x")[:, 1] < 0.25
+    assert np.all(per_atom(lmp, "d_rho")[low] == 2.0)
+    lmp.commands_string("unfix wall\nrun 0")
+    assert np.abs(per_atom(lmp, "d_rho") - 1.0).max() < 2e-4
+    lmp.close()
+
+
+def test_minimize_stops_with_a_clear_error():
+    lmp = fresh()
+    lmp.commands_string(lattice_commands(8) + STYLES["godunov"] + "set group all d_u 2.5\n")
+    expect_error(lmp, "minimize 1e-4 1e-6 10 100", "Fix sph/godunov does not support minimize")
+    lmp.close()
+
+
+def test_coincident_particles_exchange_nothing_and_are_counted():
+    # Given a second particle exactly on top of another, when godunov/sph computes, then all
+    # forces stay finite (the pair has no axis; before: NaN) and compute pair counts it
+    lmp = fresh()
+    lmp.commands_string(lattice_commands(16) + """
+        create_atoms 1 single 0.03125 0.03125 0 units box
+        set group all d_u 2.5
+        pair_style godunov/sph
+        pair_coeff * * 1.4
+        compute g all pair godunov/sph
+        thermo_style custom step c_g[5]
+        run 0
+    """)
+    assert np.all(np.isfinite(per_atom(lmp, "f"))) and np.all(np.isfinite(energy_rate(lmp)))
+    assert lmp.extract_compute("g", 0, 1)[4] == 1.0
+    lmp.close()
+
+
+@pytest.mark.parametrize("name, column, value, message", [
+    ("d_u", None, np.nan, "atom 7 has internal energy d_u = nan at step 1"),
+    ("d_u", None, -0.5, "atom 7 has internal energy d_u = -0.5 < 0 at step 1"),
+    ("v", 0, np.inf, "atom 7 has velocity vx = inf at step 1"),
+    ("x", 1, np.nan, "atom 7 has position y = nan at step 1"),    # between reneighbourings
+])
+def test_bad_state_is_named(name, column, value, message):
+    # a NaN or inf from anywhere (a diverging force, a variable, the Python interface), written
+    # into the state; before, a NaN u ran to the end with a pressure hole and a NaN v was
+    # reported one step later as a smoothing length beyond the cutoff of another atom
+    lmp = fresh()
+    lmp.commands_string(lattice_commands(8) + "set group all d_u 2.5\n" + STYLES["godunov"] +
+                        "run 0")
+    array = lmp.numpy.extract_atom(name)
+    index = int(np.flatnonzero(lmp.numpy.extract_atom("id")[:lmp.extract_global("nlocal")] == 7)[0])
+    if column is None:
+        array[index] = value
+    else:
+        array[index, column] = value
+    expect_error(lmp, "run 1 pre no", message)
+    lmp.close()
+
+
+def test_negative_internal_energy_is_accepted_where_no_pressure_reads_it():
+    # viscosity only: u is a tally of the heating, no equation of state reads it
+    lmp = fresh()
+    lmp.commands_string(lattice_commands(8) + STYLES["viscous"] + "set atom 7 d_u -0.5\nrun 0")
+    lmp.close()
+
+
+def test_isolated_particle_is_told_it_has_no_neighbours():
+    lmp = fresh()
+    expect_error(lmp, """
+        units lj
+        dimension 2
+        atom_style atomic
+        comm_modify vel yes
+        region box block 0 1 0 1 -0.5 0.5
+        create_box 1 box
+        create_atoms 1 single 0.5 0.5 0
+        mass 1 0.0039
+        fix sph all sph/godunov cutoff 0.27
+    """ + STYLES["viscous"] + "run 0", "atom 1 is isolated: 0 neighbours inside radius")
+    lmp.close()
+
+
+def free_surface(margin):
+    return f"""
+        units lj
+        dimension 2
+        boundary p f p
+        atom_style atomic
+        comm_modify vel yes
+        lattice sq 256 origin 0.5 0.5 0
+        region box block 0 1 0 1.5 -0.5 0.5 units box
+        create_box 1 box
+        region fluid block 0 1 0 1 INF INF units box
+        create_atoms 1 region fluid
+        mass 1 {1 / 256}
+        neighbor {0.3 / 16} bin
+        fix sph all sph/godunov cutoff {3 * np.sqrt(2) / 16 * margin}
+    """ + STYLES["viscous"] + "run 0"
+
+
+def test_free_surface_is_told_the_cutoff_it_needs():
+    # The surface rows see half a kernel and need h = 1.16 dx (measured with a cutoff of 1.5
+    # times the lattice's): a larger cutoff cures it, and the message says which
+    lmp = fresh()
+    expect_error(lmp, free_surface(1.02), "raise the cutoff of fix sph/godunov (to 0.30")
+    lmp.close()
+    lmp = fresh()
+    lmp.commands_string(free_surface(1.5))
+    assert per_atom(lmp, "d_h").max() == pytest.approx(1.16 / 16, rel=1e-2)
+    lmp.close()
+
+
+def test_eta_below_the_self_only_limit_is_rejected():
+    lmp = fresh()
+    expect_error(lmp, lattice_commands(16).replace("eta 1.0", "eta 0.5"),
+                 "eta 0.5 is too small for the gaussian kernel in 2d: it must be > 0.5645")
+    lmp.close()
+
+
+def test_hub_without_sph_pair_style_is_an_error():
+    lmp = fresh()
+    lmp.commands_string(lattice_commands(8))
+    expect_error(lmp, "pair_style lj/cut 0.3\npair_coeff * * 1 0.01\nrun 0",
+                 "pair style lj/cut has no style of SPH-GODUNOV")
+    lmp.close()
+    # with an SPH style beside it in hybrid/overlay the other style is an external force
+    lmp = fresh()
+    lmp.commands_string(lattice_commands(8) + """
+        set group all d_u 2.5
+        pair_style hybrid/overlay godunov/sph lj/cut 0.1
+        pair_coeff * * godunov/sph 1.4
+        pair_coeff * * lj/cut 1e-6 0.05
+        run 0
+    """)
+    lmp.close()
+
+
+def test_foreign_integrator_is_warned_about(tmp_path):
+    path = tmp_path / "in.nve"
+    path.write_text(lattice_commands(8) + STYLES["godunov"] + "set group all d_u 2.5\n"
+                    "fix nve all nve\nrun 2\n")
+    result = run_lmp(["-in", str(path), "-log", "none", "-nocite"], cwd=str(tmp_path))
+    assert result.returncode == 0
+    assert "fix nve (nve) moves atoms but evolves neither the internal energy" in result.stdout
+
+
+def test_isothermal_gas_keeps_its_internal_energy():
+    # before: u drifted by minus the kinetic-energy change
+    lmp = fresh()
+    lmp.commands_string(lattice_commands(16, eta=1.2, margin=1.3) + SHEAR + """
+        pair_style godunov/sph isothermal 1.0
+        pair_coeff * *
+        fix int all sph/godunov/integrate
+        run 20
+    """)
+    assert np.all(per_atom(lmp, "d_u") == 2.5)
+    lmp.close()
+
+
+def sod_velocity(tmp_path, timestep):
+    source = open(os.path.join(EXAMPLES, "sod", "in.sod")).read()
+    path = tmp_path / f"in.sod.{timestep}"
+    path.write_text(source.replace("units           lj\n", f"units           lj\ntimestep {timestep}\n"))
+    lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite", "-var", "n", "50",
+                          "-var", "out", str(tmp_path / str(timestep))])
+    lmp.file(str(path))
+    lmp.close()
+    from sphgodunov.couette import read_dump
+    return read_dump(str(tmp_path / str(timestep) / "sod_gsph2_50.dump"))["vx"]
+
+
+def test_input_timestep_does_not_change_an_adaptive_run(tmp_path):
+    # The first force evaluation is time-centred with the step the integrator then takes
+    # (before: with the input's timestep; Sod changed by 1.7e-3 in v_x between timestep 0.005
+    # and the CFL value, and timestep 100 crashed). Measured: identical to the last bit.
+    reference = sod_velocity(tmp_path, 0.005)
+    for timestep in (0.0005, 100):
+        assert np.array_equal(sod_velocity(tmp_path, timestep), reference)
+
+
+def test_restart_gives_its_state_to_a_hub_of_another_id(tmp_path):
+    # Given a restart file written with the hub `sph`, when it is read with a hub `hub` and the
+    # hybrid's coefficients given again (LAMMPS keeps only a hybrid's settings), then the run
+    # continues like one long run (before: a cold gas, u = rho = 0)
+    def start():
+        lmp = fresh()
+        lmp.commands_string(lattice_commands(16, eta=1.2, margin=1.3) + SHEAR + """
+            pair_style hybrid/overlay godunov/sph order 2 sph/viscous/double-sum
+            pair_coeff * * godunov/sph 1.4
+            pair_coeff * * sph/viscous/double-sum 0.05
+            fix int all sph/godunov/integrate
+        """)
+        return lmp
+
+    single = start()
+    single.command("run 20")
+    reference = per_atom(single, "v"), per_atom(single, "d_u")
+    single.close()
+    first = start()
+    first.commands_string(f"run 10\nwrite_restart {tmp_path / 'hub.restart'}")
+    first.close()
+    second = fresh()
+    second.commands_string(f"""
+        read_restart {tmp_path / 'hub.restart'}
+        comm_modify vel yes
+        neighbor {0.3 / 16} bin
+        fix hub all sph/godunov cutoff {3 * np.sqrt(2) * 1.2 * 1.3 / 16} eta 1.2
+        pair_coeff * * godunov/sph 1.4
+        pair_coeff * * sph/viscous/double-sum 0.05
+        fix int all sph/godunov/integrate
+        run 10
+    """)
+    # measured: 4.4e-16 in v, 0 in u (the summation order of the rebuilt neighbour lists)
+    assert np.abs(per_atom(second, "v") - reference[0]).max() < 2e-15
+    assert np.abs(per_atom(second, "d_u") - reference[1]).max() < 2e-15
+    second.close()
+
+
+def test_until_in_the_past_and_cvisc_out_of_range(tmp_path):
+    path = tmp_path / "in.until"
+    path.write_text(lattice_commands(8) + STYLES["godunov"] + "set group all d_u 2.5\n"
+                    "fix int all sph/godunov/integrate until 0.1\nrun 1000\n"
+                    "fix int all sph/godunov/integrate until 0.05\nrun 1000\n"
+                    "fix int all sph/godunov/integrate cvisc 3.5\n")
+    result = run_lmp(["-in", str(path), "-log", "none", "-nocite"], cwd=str(tmp_path))
+    assert result.returncode == 0, result.stdout[-2000:]
+    assert "until 0.05 lies before the current time 0.1; the run takes no step" in result.stdout
+    # measured on a sine shear with noise to t = 2 (24^2): cvisc 3 decays as 0.125 does,
+    # 3.5 grows to 0.29 from 0.1
+    assert "cvisc 3.5 is above 3, the largest value measured stable" in result.stdout
+
+
+@pytest.mark.parametrize("example", ["sod", "collision", "contact", "couette"])
+def test_examples_print_no_warning(tmp_path, example):
+    folder = os.path.join(EXAMPLES, example)
+    result = run_lmp(["-in", f"in.{example}", "-log", "none", "-nocite", "-var", "n", "16",
+                      "-var", "tend", "0.01", "-var", "out", str(tmp_path)], cwd=folder)
+    assert result.returncode == 0, result.stdout[-2000:]
+    assert "WARNING" not in result.stdout, result.stdout
+
+
+# ---- the work of external forces goes to the kinetic energy, not to u --------------------
+
+def test_pushed_uniform_gas_keeps_its_internal_energy():
+    # A uniform gas at rest pushed by fix addforce (before: lost 11% of u in 60 steps, then
+    # went negative). Measured: u unchanged to 2.2e-16 relative; ke + sum m u + the fix's
+    # potential energy exact (0.0); the gas gained ke 1.33e-2
+    lmp = fresh()
+    lmp.commands_string(lattice_commands(16, eta=1.2) + """
+        set group all d_u 2.5
+        pair_style godunov/sph
+        pair_coeff * * 1.4
+        fix push all addforce 0.001 0.0005 0.0
+        fix_modify push energy yes
+        fix int all sph/godunov/integrate dtmax 0.01
+        variable etot equal ke+f_sph[1]+f_push
+        thermo_style custom step ke v_etot
+        thermo_modify norm no
+        run 0
+    """)
+    energy0, u0 = lmp.last_thermo()["v_etot"], per_atom(lmp, "d_u")
+    lmp.command("run 60")
+    assert lmp.last_thermo()["KinEng"] > 0.013
+    assert np.abs(per_atom(lmp, "d_u") / u0 - 1.0).max() < 1e-15
+    assert abs(lmp.last_thermo()["v_etot"] / energy0 - 1.0) < 1e-15
+    lmp.close()
+
+
+@pytest.mark.parametrize("gravity", [False, True])
+def test_wave_in_gravity_conserves_total_energy(gravity):
+    # A second-order wave (amplitude 0.05 c) with and without fix gravity 0.5 along x. The
+    # potential energy is -M g x_cm with the unwrapped centre of mass (fix gravity's own scalar
+    # uses wrapped positions in a periodic box). Measured relative drift of ke + sum m u + PE
+    # over 100 steps: 1.1e-15 without, 1.6e-15 with gravity (the gas gains ke 1.26e-3)
+    lmp = fresh()
+    lmp.commands_string(wave_setup(2, 2, 16, 4, 0.05, margin=1.3) + ("""
+        fix g all gravity 0.5 vector 1 0 0
+        variable etot equal ke+f_sph[1]-mass(all)*0.5*xcm(all,x)
+    """ if gravity else "") + """
+        thermo_style custom step time ke v_etot
+        thermo_modify norm no
+        run 0 post no
+    """)
+    energy0 = lmp.last_thermo()["v_etot"]
+    lmp.command("run 100 post no")
+    assert abs(lmp.last_thermo()["v_etot"] / energy0 - 1.0) < 5e-15
+    if gravity:
+        assert lmp.last_thermo()["KinEng"] > 1e-3
+    lmp.close()
