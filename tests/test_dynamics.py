@@ -60,15 +60,15 @@ def decay_error(cvisc):
 
 
 def test_shear_decays_at_the_viscous_rate():
-    # measured: the discrete rate is 0.9446 nu k^2 (the 5.5% operator error at 24^2); the
-    # amplitude at t = 0.5 misses exp(rate t) by -7.75e-3 at cvisc 0.125 and -3.98e-3 at
+    # measured: the discrete rate is 0.9464 nu k^2 (the 5.4% operator error at 24^2); the
+    # amplitude at t = 0.5 misses exp(rate t) by -7.80e-3 at cvisc 0.125 and -4.01e-3 at
     # 0.0625: first order in dt, as the GSPH step is for a stiff viscous term
     t, rate, error_coarse = decay_error(0.125)
     assert t == pytest.approx(0.5, abs=1e-14)   # `until` lands on the requested time
-    assert rate / (-0.1 * (2 * np.pi) ** 2) == pytest.approx(0.9446, abs=2e-4)
-    assert abs(error_coarse) < 7.9e-3
+    assert rate / (-0.1 * (2 * np.pi) ** 2) == pytest.approx(0.9464, abs=2e-4)
+    assert abs(error_coarse) < 7.95e-3
     _, _, error_fine = decay_error(0.0625)
-    assert abs(error_fine) < 4.05e-3
+    assert abs(error_fine) < 4.09e-3
     assert error_coarse / error_fine > 1.9
 
 

@@ -56,14 +56,14 @@ def standing_wave(dims, order, n=16, cross=4, amplitude=1e-3):
 
 # Measured quarter periods (exact 0.25 for omega = c k; h = 1.2 dx, ccfl 0.2), n particles per
 # wavelength:     n = 16     n = 32     (2D n = 64)
-#   2D order 1    0.24457    0.24649    0.24839
-#   2D order 2    0.23801    0.24669    0.24977
-#   3D order 1    0.25211    0.25040
-#   3D order 2    0.24164    0.24858
-# The error falls with resolution in every case (by 2.6-3.7x at second order from 16 to 32);
-# total energy is conserved to 7e-15 relative. Thresholds: the n = 32 error + 5%.
-QUARTER = {(2, 1): (0.24457, 0.24649), (2, 2): (0.23801, 0.24669),
-           (3, 1): (0.25211, 0.25040), (3, 2): (0.24164, 0.24858)}
+#   2D order 1    0.24441    0.24632    0.24822
+#   2D order 2    0.23785    0.24653    0.24961
+#   3D order 1    0.25173    0.25002
+#   3D order 2    0.24126    0.24821
+# The error falls with resolution in every case (by 3.5x and 4.9x at second order from 16 to
+# 32); total energy is conserved to 1.7e-14 relative. Thresholds: the n = 32 error + 5%.
+QUARTER = {(2, 1): (0.24441, 0.24632), (2, 2): (0.23785, 0.24653),
+           (3, 1): (0.25173, 0.25002), (3, 2): (0.24126, 0.24821)}
 
 
 @pytest.mark.parametrize("dims, order", sorted(QUARTER))

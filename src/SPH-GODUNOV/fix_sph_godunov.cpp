@@ -482,7 +482,7 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
   int *numneigh = list_->numneigh;
   int **firstneigh = list_->firstneigh;
   last_iterations_ = 0;
-  bigint passes = 0;
+  bigint passes = 0, iterated = 0;
 
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
@@ -572,11 +572,11 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
     h[i] = hh;
     last_iterations_ = std::max(last_iterations_, iter);
     passes += iter;
+    ++iterated;
   }
-  bigint all_passes = 0, all_atoms = 0, atoms = inum;
-  MPI_Allreduce(&passes, &all_passes, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  MPI_Allreduce(&atoms, &all_atoms, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  mean_iterations_ = all_atoms ? static_cast<double>(all_passes) / all_atoms : 0.0;
+  bigint local[2] = {passes, iterated}, global[2];
+  MPI_Allreduce(local, global, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+  mean_iterations_ = global[1] ? static_cast<double>(global[0]) / global[1] : 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -752,7 +752,8 @@ double FixSPHGodunov::centring_timestep() const
 
 /* ----------------------------------------------------------------------
    [1] total internal energy sum m u, [2] most smoothing-length passes of an
-   atom in the last step, [3] passes per atom in the last step
+   atom in the last step, [3] passes per atom in the last step (atoms that
+   keep their state not counted)
 ------------------------------------------------------------------------- */
 
 double FixSPHGodunov::compute_vector(int n)
