@@ -7,16 +7,18 @@ from scipy.special import erf
 
 
 def gaussian(r2, h, dim=2):
-    """Gaussian cut at 3h, shifted by its value there and renormalised:
-    W = A h^-d (exp(-q^2) - exp(-9)) for q = r/h < 3, and F = (1/r) dW/dr."""
+    """Gaussian cut at 3h with value and slope brought to zero there, renormalised:
+    W = A h^-d (exp(-q^2) - exp(-9) (10 - q^2)) for q = r/h < 3, and F = (1/r) dW/dr
+      = -(2/h^2) A h^-d (exp(-q^2) - exp(-9))."""
     ball = {1: 6.0, 2: 9.0 * np.pi, 3: 36.0 * np.pi}[dim]          # volume of q < 3
+    shift = ball * (10.0 - 9.0 * dim / (dim + 2.0))                 # integral of 10 - q^2 over it
     inside = {1: erf(3.0), 2: 1.0 - np.exp(-9.0),
               3: erf(3.0) - 6.0 / np.sqrt(np.pi) * np.exp(-9.0)}[dim]
-    amplitude = 1.0 / (np.pi ** (dim / 2) * inside - np.exp(-9.0) * ball) / h ** dim
+    amplitude = 1.0 / (np.pi ** (dim / 2) * inside - np.exp(-9.0) * shift) / h ** dim
     q2 = r2 / (h * h)
     support = q2 < 9.0
-    w = np.where(support, amplitude * (np.exp(-q2) - np.exp(-9.0)), 0.0)
-    return w, np.where(support, -2.0 / (h * h) * amplitude * np.exp(-q2), 0.0)
+    w = np.where(support, amplitude * (np.exp(-q2) - np.exp(-9.0) * (10.0 - q2)), 0.0)
+    return w, np.where(support, -2.0 / (h * h) * amplitude * (np.exp(-q2) - np.exp(-9.0)), 0.0)
 
 
 def separations(x):

@@ -42,7 +42,7 @@ ERRORS = [
     ("box", "group half id <= 10\nfix s half sph/godunov cutoff 0.1", "must use group all, not half"),
     ("box", "fix s all sph/godunov cutoff 0.1 eta 0", "eta must be > 0, not 0"),
     ("box", "fix s all sph/godunov cutoff 0.1 eta 0.5",
-     "eta 0.5 is too small for the gaussian kernel in 2d: it must be > 0.5645"),
+     "eta 0.5 is too small for the gaussian kernel in 2d: it must be > 0.5656"),
     ("box", "fix s all sph/godunov cutoff 0.1 kernel spline eta 0.6",
      "eta 0.6 is too small for the spline kernel in 2d: it must be > 0.6743"),
     ("box", "fix s all sph/godunov cutoff 0.1 htol 0.5", "htol must be in (0, 0.1), not 0.5"),

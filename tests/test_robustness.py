@@ -181,7 +181,7 @@ def test_free_surface_is_told_the_cutoff_it_needs():
 def test_eta_below_the_self_only_limit_is_rejected():
     lmp = fresh()
     expect_error(lmp, lattice_commands(16).replace("eta 1.0", "eta 0.5"),
-                 "eta 0.5 is too small for the gaussian kernel in 2d: it must be > 0.5645")
+                 "eta 0.5 is too small for the gaussian kernel in 2d: it must be > 0.5656")
     lmp.close()
 
 

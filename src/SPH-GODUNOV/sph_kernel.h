@@ -27,16 +27,21 @@ inline double inverse_power(double h, int dim)
 }
 
 /// Gaussian of Inutsuka (2002) eq. (12), W = (1/(h sqrt(pi)))^d exp(-r^2/h^2), cut at r = 3h
-/// and shifted down by its value there, so that W is continuous at the edge of its support:
-/// W = A h^-d (exp(-q^2) - exp(-9)) for q = r/h < 3, with A normalising it to 1. Without the
-/// shift the summation density jumps by m W(3h) whenever a neighbour crosses the support, and
-/// the smoothing-length iteration cycles instead of converging (docs/design.md).
+/// with its value and its slope brought to zero there:
+///   W = A h^-d (exp(-q^2) - exp(-9) (10 - q^2)),  q = r/h < 3,
+/// so that W and its gradient factor F = -(2/h^2) A h^-d (exp(-q^2) - exp(-9)) both vanish at
+/// the edge of the support (A normalises W to 1). Without it the summation density jumps by
+/// m W(3h) when a neighbour crosses the support, and the smoothing-length iteration cycles;
+/// and every gradient sum jumps by F(3h) wherever a neighbour sits on the support, as the
+/// lattice neighbours at 3 dx of a block with h = dx do, so that round-off decides the sum and
+/// results depend on the number of MPI ranks (docs/design.md).
 template <int DIM> struct GaussianKernel {
   static constexpr int dimension = DIM;
   static constexpr double support = 3.0;
 
-  /// A = 1 / (pi^(d/2) (mass fraction of the Gaussian inside 3h) - exp(-9) (volume of the
-  /// support in units of h^d))
+  /// A = 1 / (pi^(d/2) (mass fraction of the Gaussian inside q < 3)
+  ///          - exp(-9) V_d 3^d (10 - 9 d / (d + 2)))
+  /// with V_d the volume of the unit ball, and V_d 3^d (10 - 9d/(d+2)) = int_{q<3} (10 - q^2)
   static double normalisation()
   {
     const double r = support;
@@ -44,7 +49,8 @@ template <int DIM> struct GaussianKernel {
         : DIM == 2              ? 1.0 - std::exp(-r * r)
                                 : std::erf(r) - 2.0 * r / std::sqrt(M_PI) * std::exp(-r * r);
     const double ball = DIM == 1 ? 2.0 * r : (DIM == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r);
-    return 1.0 / (std::pow(M_PI, 0.5 * DIM) * inside - std::exp(-r * r) * ball);
+    const double shift = ball * (r * r + 1.0 - DIM * r * r / (DIM + 2.0));
+    return 1.0 / (std::pow(M_PI, 0.5 * DIM) * inside - std::exp(-r * r) * shift);
   }
 
   static inline const double norm = normalisation();
@@ -54,14 +60,14 @@ template <int DIM> struct GaussianKernel {
   {
     const double qsq = rsq / (h * h);
     if (qsq >= support * support) return 0.0;
-    return norm * inverse_power(h, DIM) * (std::exp(-qsq) - edge);
+    return norm * inverse_power(h, DIM) * (std::exp(-qsq) - edge * (support * support + 1.0 - qsq));
   }
 
   static double gradient_factor(double rsq, double h)
   {
     const double qsq = rsq / (h * h);
     if (qsq >= support * support) return 0.0;
-    return -2.0 / (h * h) * norm * inverse_power(h, DIM) * std::exp(-qsq);
+    return -2.0 / (h * h) * norm * inverse_power(h, DIM) * (std::exp(-qsq) - edge);
   }
 
   /// value() for n squared distances at one h (w may not alias rsq)
@@ -70,8 +76,12 @@ template <int DIM> struct GaussianKernel {
     const double inv_h2 = 1.0 / (h * h), amplitude = norm * inverse_power(h, DIM);
     for (int k = 0; k < n; ++k) w[k] = rsq[k] * inv_h2;
     exp_negative_in_place(w, n);
-    for (int k = 0; k < n; ++k)
-      w[k] = rsq[k] * inv_h2 < support * support ? amplitude * (w[k] - edge) : 0.0;
+    for (int k = 0; k < n; ++k) {
+      const double qsq = rsq[k] * inv_h2;
+      w[k] = qsq < support * support
+          ? amplitude * (w[k] - edge * (support * support + 1.0 - qsq))
+          : 0.0;
+    }
   }
 
   /// gradient_factor() for n squared distances at one h
@@ -80,7 +90,8 @@ template <int DIM> struct GaussianKernel {
     const double inv_h2 = 1.0 / (h * h), amplitude = -2.0 * inv_h2 * norm * inverse_power(h, DIM);
     for (int k = 0; k < n; ++k) f[k] = rsq[k] * inv_h2;
     exp_negative_in_place(f, n);
-    for (int k = 0; k < n; ++k) f[k] = rsq[k] * inv_h2 < support * support ? amplitude * f[k] : 0.0;
+    for (int k = 0; k < n; ++k)
+      f[k] = rsq[k] * inv_h2 < support * support ? amplitude * (f[k] - edge) : 0.0;
   }
 
   /// gradient_factor() for n squared distances, each with its own h
@@ -91,7 +102,7 @@ template <int DIM> struct GaussianKernel {
     for (int k = 0; k < n; ++k) {
       const double inv_h2 = 1.0 / (h[k] * h[k]);
       f[k] = rsq[k] * inv_h2 < support * support
-          ? -2.0 * inv_h2 * norm * inverse_power(h[k], DIM) * f[k]
+          ? -2.0 * inv_h2 * norm * inverse_power(h[k], DIM) * (f[k] - edge)
           : 0.0;
     }
   }

@@ -204,19 +204,24 @@ int main()
   check_below("spline 2d norm", kernel_integral<CubicSplineKernel<2>, 2>(h) - 1.0, 1e-8);
   check_below("spline 3d norm", kernel_integral<CubicSplineKernel<3>, 3>(h) - 1.0, 1e-8);
 
-  // the Gaussian's peak: A (1 - exp(-9)) with 1/A = pi (1 - exp(-9)) - 9 pi exp(-9) in 2d (the
-  // mass of exp(-q^2) inside q < 3, less the shift exp(-9) over the disc of radius 3)
+  // the Gaussian's peak: A (1 - 10 exp(-9)) with 1/A = pi (1 - exp(-9)) - exp(-9) 49.5 pi in 2d
+  // (the mass of exp(-q^2) inside q < 3, less exp(-9) times the integral of 10 - q^2 over it)
   const double e9 = std::exp(-9.0);
   check_below("gaussian 2d peak",
-              GaussianKernel<2>::value(0.0, 1.0) * (M_PI * (1 - e9) - 9 * M_PI * e9) / (1 - e9) - 1.0,
+              GaussianKernel<2>::value(0.0, 1.0) * (M_PI * (1 - e9) - 49.5 * M_PI * e9) / (1 - 10 * e9) - 1.0,
               1e-15);
-  // continuous at its support: W(3h (1 - 1e-9)) is 2.2e-12 of W(0), the slope 6 exp(-9) per unit
-  // q times 3e-9 (unshifted it jumped by exp(-9) = 1.2e-4 of W(0)), so the summation density
-  // does not jump when a neighbour crosses 3h
-  for (double hh : {0.37, 1.0, 2.9})
+  // W and F vanish at the edge of the support: W(3h (1 - 1e-9)) and F there against their
+  // values at 0 (measured 2.7e-20 and 2.2e-12, second and first order in the distance to the
+  // edge), so neither the summation density nor a gradient sum jumps when a neighbour crosses
+  // 3h or sits on it (without the shifts W jumped by 1.2e-4 of W(0), F by 1.2e-4 of F(0))
+  for (double hh : {0.37, 1.0, 2.9}) {
+    const double rsq = std::pow(3.0 * hh * (1 - 1e-9), 2);
     check_below("gaussian continuous at 3h",
-                GaussianKernel<3>::value(std::pow(3.0 * hh * (1 - 1e-9), 2), hh) /
-                    GaussianKernel<3>::value(0.0, hh), 3e-12);
+                GaussianKernel<3>::value(rsq, hh) / GaussianKernel<3>::value(0.0, hh), 1e-18);
+    check_below("gaussian gradient continuous at 3h",
+                GaussianKernel<3>::gradient_factor(rsq, hh) / GaussianKernel<3>::gradient_factor(0.0, hh),
+                3e-12);
+  }
   check_below("gaussian outside support", GaussianKernel<2>::value(9.0 * h * h * 1.0001, h), 1e-300);
   check_below("spline outside support", CubicSplineKernel<3>::value(4.0 * h * h * 1.0001, h), 1e-300);
 
@@ -227,8 +232,9 @@ int main()
   check_below("spline 3d gradient", gradient_error<CubicSplineKernel<3>>(h), 1e-7);
 
   // the batch forms equal the one-pair forms (the batch exp and the order of the operations
-  // differ by a few ulp: measured 1.6e-15 relative for the gradient factors, 1.9e-16 of W(0) for
-  // the values, whose shift cancels towards the edge), also outside the support and with one h
+  // differ by a few ulp: measured 1.9e-16 of W(0) for the values and 1.4e-16 of F(0) for the
+  // gradient factors, both of whose shifts cancel towards the edge), also outside the support
+  // and with one h
   // per entry
   {
     double rsq[40], hs[40], w[40], f[40], fh[40];
@@ -246,11 +252,11 @@ int main()
                    fh1 = GaussianKernel<3>::gradient_factor(rsq[k], hs[k]);
       if (w1 == 0.0) zeros = zeros && w[k] == 0.0 && f[k] == 0.0;
       worst = std::max(worst, std::fabs(w[k] - w1) / GaussianKernel<2>::value(0.0, h));
-      if (f1 != 0.0) worst = std::max(worst, std::fabs(f[k] / f1 - 1.0));
-      if (fh1 != 0.0) worst = std::max(worst, std::fabs(fh[k] / fh1 - 1.0));
-      else zeros = zeros && fh[k] == 0.0;
+      worst = std::max(worst, std::fabs(f[k] - f1) / std::fabs(GaussianKernel<3>::gradient_factor(0.0, h)));
+      worst = std::max(worst, std::fabs(fh[k] - fh1) / std::fabs(GaussianKernel<3>::gradient_factor(0.0, hs[k])));
+      if (fh1 == 0.0) zeros = zeros && fh[k] == 0.0;
     }
-    check_below("batch kernels equal single ones", worst, 2e-15);
+    check_below("batch kernels equal single ones", worst, 4e-16);
     check(zeros, "batch kernels vanish outside the support", 0.0, 0.0);
     double ws[40];
     CubicSplineKernel<2>::values(rsq, 40, h, ws);
