@@ -31,10 +31,10 @@ def collisions(tmp_path_factory):
 
 # Measured at n = 100, t = 0.2 (Rankine-Hugoniot density 3.9343 from the exact Riemann problem):
 #            mean rho, 0.02 < |x| < 0.05   penetration of the contact plane x = 0
-#   gsph2    3.8686 (-1.7%)                1.18e-2 (1.2 particle spacings)
-#   gsph1    3.7836 (-3.8%)                1.21e-2
-#   sph      3.9015 (-0.8%)                -1.1e-3 (none)
-PLATEAU = {"gsph2": 3.8686, "gsph1": 3.7836, "sph": 3.9015}
+#   gsph2    3.8710 (-1.6%)                1.18e-2 (1.2 particle spacings)
+#   gsph1    3.7863 (-3.8%)                1.21e-2
+#   sph      3.9020 (-0.8%)                -1.1e-3 (none)
+PLATEAU = {"gsph2": 3.8710, "gsph1": 3.7863, "sph": 3.9020}
 
 
 @pytest.mark.parametrize("scheme", ["gsph2", "gsph1", "sph"])
@@ -46,7 +46,7 @@ def test_collision_post_shock_density(collisions, scheme):
     plateau = dump["d_rho"][(np.abs(dump["x"]) > 0.02) & (np.abs(dump["x"]) < 0.05)].mean()
     assert abs(plateau / exact - 1.0) < abs(PLATEAU[scheme] / exact - 1.0) + 0.005
     # total energy, exact: ke 0.04 + sum m u with u from the summation density at t = 0
-    assert last["v_etot"] == pytest.approx(0.0407290457, rel=1e-9)
+    assert last["v_etot"] == pytest.approx(0.04072901443, rel=1e-9)
 
 
 def crossing(dump):
@@ -60,8 +60,8 @@ def crossing(dump):
 #            depth past x = 0   particles past x = 0
 #   sph0     2.015e-1           320 (alpha = beta = 0: every particle within v t = 0.2 of the
 #                                    plane has run into the other stream unhindered)
-#   gsph2    1.185e-2           32 (the first two rows of each stream)
-#   gsph1    1.214e-2           32
+#   gsph2    1.180e-2           32 (the first two rows of each stream)
+#   gsph1    1.209e-2           32
 #   sph      -1.1e-3            0
 # GSPH, with no dissipation term, stops the streams within a kernel width (sqrt(2) h = 2.1e-2):
 # its depth peaks at 1.26e-2 at t = 0.07 and stays (thermo of the example). The front rows meet
@@ -74,7 +74,7 @@ def test_collision_contact_plane(collisions):
     depth, count = crossing(collisions["gsph2"][0])
     assert depth < 0.0120 and count <= 32
     depth, count = crossing(collisions["gsph1"][0])
-    assert depth < 0.0124 and count <= 32
+    assert depth < 0.0123 and count <= 32
     depth, count = crossing(collisions["sph"][0])
     assert depth < 0.0 and count == 0
     _, last = collisions["gsph2"]

@@ -29,12 +29,12 @@ def run_couette(folder, n, nu, times, hydro=False):
 # Given the paper's set-up at 32 x 32, when it runs to 0.05 and 0.15 t_nu, then the rms error
 # against eq. (26) in units of v0 is at the level method-notes gives for a correct double sum
 # (about 1e-3 to 3e-3; a factor-2 error in eta gives 0.1). Measured:
-#   nu = 1.0: 2.756e-3 at 0.05 t_nu, 1.829e-3 at 0.15 t_nu
-#   nu = 0.1: 2.812e-3 at 0.05 t_nu, 1.886e-3 at 0.15 t_nu
-# (3.025e-3, 2.165e-3 and 3.081e-3, 2.230e-3 with the Gaussian unshifted at 3h, whose
+#   nu = 1.0: 2.668e-3 at 0.05 t_nu, 1.739e-3 at 0.15 t_nu
+#   nu = 0.1: 2.668e-3 at 0.05 t_nu, 1.720e-3 at 0.15 t_nu
+# (3.025e-3, 2.165e-3 and 3.081e-3, 2.230e-3 with the Gaussian merely cut at 3h, whose
 # smoothing-length iteration hit its cap from 0.03 t_nu on); thresholds about 2% above.
-@pytest.mark.parametrize("nu, thresholds", [(1.0, {0.05: 2.81e-3, 0.15: 1.87e-3}),
-                                            (0.1, {0.05: 2.87e-3, 0.15: 1.93e-3})])
+@pytest.mark.parametrize("nu, thresholds", [(1.0, {0.05: 2.72e-3, 0.15: 1.77e-3}),
+                                            (0.1, {0.05: 2.72e-3, 0.15: 1.76e-3})])
 def test_couette_profile_matches_eq26(tmp_path, nu, thresholds):
     result = run_couette(tmp_path, 32, nu, sorted(thresholds))
     assert sorted(result) == sorted(thresholds)
@@ -48,25 +48,27 @@ def test_couette_profile_matches_eq26(tmp_path, nu, thresholds):
 # Given full hydrodynamics as well (pair_style hybrid/overlay godunov/sph order 2 +
 # sph/viscous/double-sum, gamma = 5/3, p = rho/gamma), the profile agrees with eq. (26) about as
 # well as with viscosity only (Fig. 2). Measured:
-#   nu = 1.0: 2.694e-3 at 0.05 t_nu, 1.808e-3 at 0.15 t_nu (viscosity only: 2.756e-3, 1.829e-3)
-#   nu = 0.1: 2.827e-3 at 0.05 t_nu, 2.978e-3 at 0.15 t_nu (viscosity only: 2.812e-3, 1.886e-3;
-#             the density varies by 0.4% and v_y reaches 8e-4 v0 through the sound waves)
-@pytest.mark.parametrize("nu, thresholds", [(1.0, {0.05: 2.75e-3, 0.15: 1.85e-3}),
-                                            (0.1, {0.05: 2.89e-3, 0.15: 3.04e-3})])
+#   nu = 1.0: 2.630e-3 at 0.05 t_nu, 1.700e-3 at 0.15 t_nu (viscosity only: 2.668e-3, 1.739e-3)
+#   nu = 0.1: 2.325e-3 at 0.05 t_nu, 1.260e-3 at 0.15 t_nu (viscosity only: 2.668e-3, 1.720e-3;
+#             the density varies by 0.4% through the sound waves; 2.978e-3 at 0.15 t_nu before
+#             the kernel's slope was brought to zero at 3h, when round-off switched the
+#             gradient sums of the block lattice)
+@pytest.mark.parametrize("nu, thresholds", [(1.0, {0.05: 2.69e-3, 0.15: 1.74e-3}),
+                                            (0.1, {0.05: 2.38e-3, 0.15: 1.29e-3})])
 def test_couette_with_hydrodynamics(tmp_path, nu, thresholds):
     result = run_couette(tmp_path, 32, nu, sorted(thresholds), hydro=True)
     for t, threshold in thresholds.items():
         assert l2_error(result[t], t, nu) < threshold, t
-        assert np.abs(result[t]["d_rho"] - 1.0).max() < 4.5e-3   # measured 4.3e-3 (nu = 0.1)
+        assert np.abs(result[t]["d_rho"] - 1.0).max() < 4.4e-3   # measured 4.18e-3 (nu = 0.1)
 
 
 def test_couette_error_falls_with_resolution(tmp_path):
-    # measured at 0.05 t_nu, nu = 1: 1.145e-2 at n = 16, 2.756e-3 at n = 32 (ratio 4.15)
+    # measured at 0.05 t_nu, nu = 1: 1.126e-2 at n = 16, 2.668e-3 at n = 32 (ratio 4.22)
     coarse = run_couette(tmp_path / "n16", 16, 1.0, [0.05])[0.05]
     fine = run_couette(tmp_path / "n32", 32, 1.0, [0.05])[0.05]
     e16, e32 = l2_error(coarse, 0.05, 1.0), l2_error(fine, 0.05, 1.0)
-    assert e16 < 1.17e-2
-    assert e16 / e32 > 4.0
+    assert e16 < 1.15e-2
+    assert e16 / e32 > 4.1
 
 
 @pytest.mark.mpi

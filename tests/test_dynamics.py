@@ -29,7 +29,7 @@ def decaying_shear(lmp, n=24, nu=0.1, amplitude=0.1):
 
 def test_viscous_heating_conserves_total_energy(lmp):
     # Given a decaying sine shear, the kinetic energy lost equals the internal energy gained:
-    # measured |E(400) - E(0)| / E_kin(0) = 3.5e-16 while 99.85% of E_kin is dissipated
+    # measured |E(400) - E(0)| / E_kin(0) = 1.7e-16 while 99.85% of E_kin is dissipated
     mass = decaying_shear(lmp)
     lmp.command("run 0")
     e0 = total_energy(lmp, mass)
@@ -60,15 +60,15 @@ def decay_error(cvisc):
 
 
 def test_shear_decays_at_the_viscous_rate():
-    # measured: the discrete rate is 0.9464 nu k^2 (the 5.4% operator error at 24^2); the
-    # amplitude at t = 0.5 misses exp(rate t) by -7.80e-3 at cvisc 0.125 and -4.01e-3 at
+    # measured: the discrete rate is 0.9476 nu k^2 (the 5.2% operator error at 24^2); the
+    # amplitude at t = 0.5 misses exp(rate t) by -7.63e-3 at cvisc 0.125 and -3.83e-3 at
     # 0.0625: first order in dt, as the GSPH step is for a stiff viscous term
     t, rate, error_coarse = decay_error(0.125)
     assert t == pytest.approx(0.5, abs=1e-14)   # `until` lands on the requested time
-    assert rate / (-0.1 * (2 * np.pi) ** 2) == pytest.approx(0.9464, abs=2e-4)
-    assert abs(error_coarse) < 7.95e-3
+    assert rate / (-0.1 * (2 * np.pi) ** 2) == pytest.approx(0.9476, abs=2e-4)
+    assert abs(error_coarse) < 7.78e-3
     _, _, error_fine = decay_error(0.0625)
-    assert abs(error_fine) < 4.09e-3
+    assert abs(error_fine) < 3.91e-3
     assert error_coarse / error_fine > 1.9
 
 
@@ -119,8 +119,8 @@ def test_restart_continues_like_one_run(tmp_path):
 
 
 def test_three_dimensional_sine_shear(lmp):
-    # 12^3 lattice, Gaussian h = dx: measured relative rms error 1.896e-1 of nu d2v/dy2, as in
-    # 2D at the same k h (measured 1.886e-1 on 12^2: the error is set by k h = 0.52)
+    # 12^3 lattice, Gaussian h = dx: measured relative rms error 1.855e-1 of nu d2v/dy2, as in
+    # 2D at the same k h (measured 1.864e-1 on 12^2: the error is set by k h = 0.52)
     dx = periodic_lattice(lmp, 12, dims=3)
     lmp.commands_string("""
         pair_style sph/viscous/double-sum
@@ -133,6 +133,6 @@ def test_three_dimensional_sine_shear(lmp):
     accel = per_atom(lmp, "f") / dx ** 3
     exact = -0.1 * (2 * np.pi) ** 2 * 0.1 * np.sin(2 * np.pi * y)
     error = np.sqrt(np.mean((accel[:, 0] - exact) ** 2)) / np.sqrt(np.mean(exact ** 2))
-    assert error < 0.1915
-    assert np.abs(per_atom(lmp, "d_rho") - 1.0).max() < 3e-4   # measured 2.4e-4
+    assert error < 0.1873
+    assert np.abs(per_atom(lmp, "d_rho") - 1.0).max() < 4.5e-4   # measured 4.24e-4
     assert np.abs(accel[:, 1:]).max() < 1e-12

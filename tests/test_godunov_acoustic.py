@@ -55,22 +55,25 @@ def standing_wave(dims, order, n=16, cross=4, amplitude=1e-3):
 
 
 # Measured quarter periods (exact 0.25 for omega = c k; h = 1.2 dx, ccfl 0.2), n particles per
-# wavelength:     n = 16     n = 32     (2D n = 64)
-#   2D order 1    0.24441    0.24632    0.24822
-#   2D order 2    0.23785    0.24653    0.24961
-#   3D order 1    0.25173    0.25002
-#   3D order 2    0.24126    0.24821
-# The error falls with resolution in every case (by 3.5x and 4.9x at second order from 16 to
-# 32); total energy is conserved to 1.7e-14 relative. Thresholds: the n = 32 error + 5%.
-QUARTER = {(2, 1): (0.24441, 0.24632), (2, 2): (0.23785, 0.24653),
-           (3, 1): (0.25173, 0.25002), (3, 2): (0.24126, 0.24821)}
+# wavelength:     n = 16     n = 32     n = 48     n = 64
+#   2D order 1    0.24392    0.24592               0.24785
+#   2D order 2    0.23754    0.24618               0.24924
+#   3D order 1    0.25058    0.24898    0.24917    0.24939
+#   3D order 2    0.24045    0.24729
+# The error falls with resolution (by 3.3x and 3.5x at second order from 16 to 32); at first
+# order in 3D it changes sign between 16 and 32 (+5.8e-4, -1.0e-3) and then falls, so that case
+# compares 32 with 64. Total energy is conserved to 7.3e-15 relative. Thresholds: the finer
+# error + 5%.
+QUARTER = {(2, 1): ((16, 0.24392), (32, 0.24592)), (2, 2): ((16, 0.23754), (32, 0.24618)),
+           (3, 1): ((32, 0.24898), (64, 0.24939)), (3, 2): ((16, 0.24045), (32, 0.24729))}
 
 
 @pytest.mark.parametrize("dims, order", sorted(QUARTER))
 def test_standing_sound_wave_frequency(dims, order):
-    coarse, drift_coarse = standing_wave(dims, order, n=16)
-    fine, drift_fine = standing_wave(dims, order, n=32)
-    assert abs(fine - 0.25) < 1.05 * abs(QUARTER[(dims, order)][1] - 0.25)
+    (n_coarse, _), (n_fine, measured) = QUARTER[(dims, order)]
+    coarse, drift_coarse = standing_wave(dims, order, n=n_coarse)
+    fine, drift_fine = standing_wave(dims, order, n=n_fine)
+    assert abs(fine - 0.25) < 1.05 * abs(measured - 0.25)
     assert abs(fine - 0.25) < 0.7 * abs(coarse - 0.25)
     assert drift_coarse < 1e-13 and drift_fine < 1e-13
 

@@ -28,7 +28,7 @@ def uniform_state(lmp, pair, n=24, velocity=(0.0, 0.0), disorder=0.0, coeff="* *
 def test_uniform_state_feels_no_force(lmp, pair):
     coeff = "* *" if "isothermal" in pair else "* * 1.4"
     accel, _ = uniform_state(lmp, pair, velocity=(0.3, -0.2), coeff=coeff)
-    # measured 3.0e-14 to 3.4e-14 (GSPH variants), 6.0e-14 (sph/standard), against a pressure
+    # measured 3.3e-14 to 3.8e-14 (GSPH variants), 6.2e-14 (sph/standard), against a pressure
     # scale p/(rho dx) = 24: round-off on the lattice
     assert np.abs(accel).max() < 1e-12
 
@@ -36,7 +36,7 @@ def test_uniform_state_feels_no_force(lmp, pair):
 @pytest.mark.parametrize("pair", ["godunov/sph order 1", "godunov/sph order 2", "sph/standard"])
 def test_pair_terms_cancel_on_disordered_particles(lmp, pair):
     # Given a disordered, moving particle set, sum_i m_i a_i = 0 and sum_i m_i de_i/dt = 0
-    # (momentum and energy exchanged pair by pair): measured at most 1.5e-16 relative to sum |.|
+    # (momentum and energy exchanged pair by pair): measured at most 2.2e-16 relative to sum |.|
     lmp.command("variable vx atom 0.2*sin(2*PI*y)")
     dx = periodic_lattice(lmp, 16, eta=1.2, margin=1.3)
     lmp.commands_string(f"""

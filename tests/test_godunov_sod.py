@@ -32,25 +32,25 @@ def run_sod(folder, n, scheme, extra=()):
 
 # L1 errors over |x| < 0.4 at t = 0.15, 50 and 100 particles per unit length (8 rows, h = 1.5 dx).
 # Measured:            rho          v            p
-#   gsph1  n =  50   3.821e-2    1.047e-1    4.370e-2
-#          n = 100   2.616e-2    6.338e-2    2.724e-2
-#   gsph2  n =  50   2.623e-2    9.544e-2    3.016e-2
-#          n = 100   1.698e-2    5.181e-2    1.901e-2
-#   gsph2  n =  50   2.743e-2    9.000e-2    3.141e-2    (volume cubic)
-#          n = 100   1.654e-2    4.855e-2    1.715e-2
-#   gsph2  n =  50   2.397e-2    9.808e-2    2.538e-2    (limiter minmod)
-#          n = 100   1.467e-2    4.778e-2    1.539e-2
-#   sph    n =  50   2.053e-2    8.603e-2    3.317e-2
-#          n = 100   1.490e-2    6.220e-2    2.118e-2
+#   gsph1  n =  50   3.811e-2    1.044e-1    4.352e-2
+#          n = 100   2.611e-2    6.327e-2    2.718e-2
+#   gsph2  n =  50   2.615e-2    9.527e-2    3.000e-2
+#          n = 100   1.698e-2    5.179e-2    1.898e-2
+#   gsph2  n =  50   2.734e-2    8.968e-2    3.125e-2    (volume cubic)
+#          n = 100   1.654e-2    4.849e-2    1.716e-2
+#   gsph2  n =  50   2.389e-2    9.781e-2    2.522e-2    (limiter minmod)
+#          n = 100   1.463e-2    4.771e-2    1.534e-2
+#   sph    n =  50   2.060e-2    8.587e-2    3.319e-2
+#          n = 100   1.490e-2    6.205e-2    2.118e-2
 # thresholds 2% above.
 MEASURED = {
-    ("gsph1", 50): (3.821e-2, 1.047e-1, 4.370e-2), ("gsph1", 100): (2.616e-2, 6.338e-2, 2.724e-2),
-    ("gsph2", 50): (2.623e-2, 9.544e-2, 3.016e-2), ("gsph2", 100): (1.698e-2, 5.181e-2, 1.901e-2),
-    ("gsph2cubic", 50): (2.743e-2, 9.000e-2, 3.141e-2),
-    ("gsph2cubic", 100): (1.654e-2, 4.855e-2, 1.715e-2),
-    ("gsph2minmod", 50): (2.397e-2, 9.808e-2, 2.538e-2),
-    ("gsph2minmod", 100): (1.467e-2, 4.778e-2, 1.539e-2),
-    ("sph", 50): (2.053e-2, 8.603e-2, 3.317e-2), ("sph", 100): (1.490e-2, 6.220e-2, 2.118e-2),
+    ("gsph1", 50): (3.811e-2, 1.044e-1, 4.352e-2), ("gsph1", 100): (2.611e-2, 6.327e-2, 2.718e-2),
+    ("gsph2", 50): (2.615e-2, 9.527e-2, 3.000e-2), ("gsph2", 100): (1.698e-2, 5.179e-2, 1.898e-2),
+    ("gsph2cubic", 50): (2.734e-2, 8.968e-2, 3.125e-2),
+    ("gsph2cubic", 100): (1.654e-2, 4.849e-2, 1.716e-2),
+    ("gsph2minmod", 50): (2.389e-2, 9.781e-2, 2.522e-2),
+    ("gsph2minmod", 100): (1.463e-2, 4.771e-2, 1.534e-2),
+    ("sph", 50): (2.060e-2, 8.587e-2, 3.319e-2), ("sph", 100): (1.490e-2, 6.205e-2, 2.118e-2),
 }
 
 
@@ -93,36 +93,36 @@ def rarefaction_head_overshoot(dump):
 
 
 # Measured at n = 100 (n = 50): the Inutsuka limiter lets a compression run ahead of the
-# rarefaction head, rho - 1 = 3.304e-2 (2.682e-2) with v_x = -4.63e-2: it leaves the density and
+# rarefaction head, rho - 1 = 3.324e-2 (2.695e-2) with v_x = -4.64e-2: it leaves the density and
 # pressure slopes unlimited, and the reconstructed states then meet with no jump at the head's
 # kink, so the Riemann solver adds no dissipation there (the pairwise limiter, which lets the
 # half-way value reach the neighbour's, gives 2.97e-2). minmod keeps half the pair difference
-# as the jump: 5.18e-3 (6.51e-3), v_x = -7.0e-3; standard SPH 1.260e-2.
+# as the jump: 5.27e-3 (6.61e-3), v_x = -7.1e-3; standard SPH 1.319e-2.
 def test_minmod_limiter_removes_the_rarefaction_head_overshoot(sod_runs):
     inutsuka, _ = rarefaction_head_overshoot(sod_runs[("gsph2", 100)][0])
     minmod, speed = rarefaction_head_overshoot(sod_runs[("gsph2minmod", 100)][0])
     standard, _ = rarefaction_head_overshoot(sod_runs[("sph", 100)][0])
     assert inutsuka > 0.032
-    assert minmod < 5.3e-3 and speed > -7.2e-3
+    assert minmod < 5.4e-3 and speed > -7.3e-3
     assert minmod < 0.5 * standard
 
 
 @pytest.mark.parametrize("key", [("gsph2", 100), ("gsph1", 100), ("sph", 100)])
 def test_adiabatic_run_conserves_energy_and_momentum(sod_runs, key):
     dump, thermo = sod_runs[key]
-    # total energy ke + sum m u starts at 0.2216865605 (the initial pressures over (gamma-1),
+    # total energy ke + sum m u starts at 0.2216821712 (the initial pressures over (gamma-1),
     # with the summation density): measured drift below 1e-15 relative over the 150-214 steps;
-    # momentum sum m v_x stays 0 (the periodic tube and its mirror) to 4e-17
-    assert thermo["etot"] == pytest.approx(0.2216865605, rel=1e-9)
+    # momentum sum m v_x stays 0 (the periodic tube and its mirror) to 2.2e-17
+    assert thermo["etot"] == pytest.approx(0.2216821712, rel=1e-9)
     assert abs(thermo["px"]) < 1e-15
-    assert np.abs(dump["vy"]).max() < 1e-13   # measured 1.8e-15 (gsph2), 3.5e-15 (gsph1), 9.8e-15 (sph)
+    assert np.abs(dump["vy"]).max() < 1e-13   # measured 1.6e-15 (gsph2), 1.9e-15 (gsph1), 1.7e-14 (sph)
 
 
 def test_cubic_volume_keeps_the_transverse_symmetry(sod_runs):
     """The tube is the same in every lattice row: v_y must stay at round-off. Before round-off
     end slopes counted as zero in the cubic V^2, their sign switched pairs between the cubic
-    and the linear form and grew v_y to 1.26e-3; measured now 8.2e-16 (n = 50), 1.0e-14 (it
-    was 2.7e-10 and 1.8e-10 with the unshifted kernel)."""
+    and the linear form and grew v_y to 1.26e-3; measured now 8.1e-16 (n = 50), 9.4e-15 (it
+    was 2.7e-10 and 1.8e-10 with the Gaussian merely cut at 3h)."""
     for n in (50, 100):
         assert np.abs(sod_runs[("gsph2cubic", n)][0]["vy"]).max() < 1e-13
 
@@ -142,10 +142,10 @@ def test_123_problem_stays_physical(tmp_path):
                                                    "-var", "pR", "0.4", "-var", "vR", "2"])
     pressure = 0.4 * dump["d_rho"] * dump["d_u"]
     assert np.all(np.isfinite(dump["vx"])) and np.all(np.isfinite(pressure))
-    # measured: rho >= 0.2587, p >= 0.0778 (the exact centre has rho 0.0219, p 0.0019, which
+    # measured: rho >= 0.2585, p >= 0.0777 (the exact centre has rho 0.0219, p 0.0019, which
     # the kernel cannot resolve at this resolution); energy to 1e-15
     assert dump["d_rho"].min() > 0.25 and pressure.min() > 0.07
-    assert thermo["etot"] == pytest.approx(0.9600033656, rel=1e-9)
+    assert thermo["etot"] == pytest.approx(0.9600061973, rel=1e-9)
     not_converged, vacuum, floored, first_order = thermo["safeguards"]
     # measured in the last step: no failure of the solver; 10576 pairs fell back to first order
     # (the colliding mirror tube at x = +-1 triggers the shock detector)
@@ -160,12 +160,12 @@ def test_strong_blast_stays_physical(tmp_path):
                                                    "-var", "pR", "0.01", "-var", "tend", "0.012"])
     pressure = 0.4 * dump["d_rho"] * dump["d_u"]
     assert np.all(np.isfinite(dump["vx"])) and np.all(np.isfinite(pressure))
-    # measured: rho in [0.563, 5.11] (exact: 0.575 in the fan's tail, 5.999 between contact
+    # measured: rho in [0.563, 5.12] (exact: 0.575 in the fan's tail, 5.999 between contact
     # and shock, a layer of 2.3 spacings here), p >= 0.0100 (the undisturbed right state),
-    # total energy 400.00821 conserved to 1e-15; 20664 pairs at first order, no solver failure
+    # total energy 400.01175 conserved to 1e-15; 20456 pairs at first order, no solver failure
     assert dump["d_rho"].min() > 0.55 and dump["d_rho"].max() < 6.0
     assert pressure.min() > 0.99e-2
-    assert thermo["etot"] == pytest.approx(400.0082071, rel=1e-9)
+    assert thermo["etot"] == pytest.approx(400.0117467, rel=1e-9)
     not_converged, vacuum, floored, first_order = thermo["safeguards"]
     assert not_converged == 0 and vacuum == 0 and floored == 0 and first_order > 0
 

@@ -32,10 +32,10 @@ def relative_rms(numerical, exact):
 
 
 # Given a sine shear, when the viscous acceleration is computed, then it is nu d2v/dy2 with a
-# second-order error. Measured (Gaussian, h = dx, linear V^2): 5.357e-2 at 24^2, 1.648e-2 at
-# 48^2 (with the Gaussian unshifted at 3h 5.543e-2 and 1.841e-2, as an independent numpy check
+# second-order error. Measured (Gaussian, h = dx, linear V^2): 5.237e-2 at 24^2, 1.560e-2 at
+# 48^2 (with the Gaussian merely cut at 3h 5.543e-2 and 1.841e-2, as an independent numpy check
 # of that kernel gave: 5.5%, 1.85%); thresholds 1% above.
-@pytest.mark.parametrize("n, threshold", [(24, 0.0541), (48, 0.01665)])
+@pytest.mark.parametrize("n, threshold", [(24, 0.0529), (48, 0.01576)])
 def test_sine_shear_acceleration_is_nu_laplacian(lmp, n, threshold):
     nu, amplitude, k = 0.1, 0.1, 2 * np.pi
     y, accel, _, _ = sine_shear(lmp, n, nu=nu, amplitude=amplitude)
@@ -52,13 +52,13 @@ def test_sine_shear_error_is_second_order():
         y, accel, _, _ = sine_shear(instance, n)
         instance.close()
         errors.append(relative_rms(accel[:, 0], -0.1 * (2 * np.pi) ** 2 * 0.1 * np.sin(2 * np.pi * y)))
-    # measured ratio 3.25 for a doubling of resolution (second order in k h would be 4)
-    assert errors[0] / errors[1] > 3.2
+    # measured ratio 3.36 for a doubling of resolution (second order in k h would be 4)
+    assert errors[0] / errors[1] > 3.3
 
 
-# Given a sine shear, the heating du/dt is the dissipation nu (dv_x/dy)^2. Measured: 9.481e-2
-# at 24^2 and 2.740e-2 at 48^2; thresholds 1% above.
-@pytest.mark.parametrize("n, threshold", [(24, 0.0958), (48, 0.0277)])
+# Given a sine shear, the heating du/dt is the dissipation nu (dv_x/dy)^2. Measured: 9.332e-2
+# at 24^2 and 2.647e-2 at 48^2; thresholds 1% above.
+@pytest.mark.parametrize("n, threshold", [(24, 0.0943), (48, 0.02674)])
 def test_sine_shear_heating_is_dissipation(lmp, n, threshold):
     nu, amplitude, k = 0.1, 0.1, 2 * np.pi
     y, _, dudt, _ = sine_shear(lmp, n, nu=nu, amplitude=amplitude)
@@ -80,7 +80,7 @@ def test_uniform_translation_changes_nothing(n):
         results.append(sine_shear(instance, n, translation=translation))
         instance.close()
     (_, a0, h0, _), (_, a1, h1, _) = results
-    # measured: acceleration 1.4e-14, heating 5.9e-14 relative to their maxima
+    # measured: acceleration 1.4e-14, heating 4.7e-14 relative to their maxima
     assert np.abs(a1 - a0).max() / np.abs(a0).max() < 1e-12
     assert np.abs(h1 - h0).max() / np.abs(h0).max() < 1e-12
 
@@ -101,10 +101,10 @@ def test_spline_kernel_sine_shear(lmp, n, threshold):
 
 
 def test_same_h_option_sine_shear(lmp):
-    # `mutual no` (PySPH's same-h sums): measured 1.532e-2 at 48^2
+    # `mutual no` (PySPH's same-h sums): measured 1.336e-2 at 48^2
     y, accel, _, _ = sine_shear(lmp, 48, mutual=False)
     exact = -0.1 * (2 * np.pi) ** 2 * 0.1 * np.sin(2 * np.pi * y)
-    assert relative_rms(accel[:, 0], exact) < 1.55e-2
+    assert relative_rms(accel[:, 0], exact) < 1.35e-2
 
 
 def linear_shear(lmp, n, *, shear=0.3, nu=0.2, translation=0.0):
@@ -148,11 +148,11 @@ def linear_shear(lmp, n, *, shear=0.3, nu=0.2, translation=0.0):
 def test_linear_shear_heating_is_nu_s_squared(lmp, translation):
     shear, nu = 0.3, 0.2
     accel, dudt = linear_shear(lmp, 32, shear=shear, nu=nu, translation=translation)
-    assert np.abs(accel).max() < 1e-13   # measured 3.8e-15 (32), 1.1e-14 (64)
-    # measured 3.80e-3 relative at 32 and 64 particles per unit length (the lattice sum of the
-    # Gaussian at h = dx, not resolution; 5.76e-3 with the Gaussian unshifted at 3h), with and
+    assert np.abs(accel).max() < 1e-13   # measured 3.9e-15 (32), 1.1e-14 (64)
+    # measured 3.03e-3 relative at 32 and 64 particles per unit length (the lattice sum of the
+    # Gaussian at h = dx, not resolution; 5.76e-3 with the Gaussian merely cut at 3h), with and
     # without the translation
-    assert np.abs(dudt / (nu * shear ** 2) - 1.0).max() < 3.9e-3
+    assert np.abs(dudt / (nu * shear ** 2) - 1.0).max() < 3.1e-3
 
 
 # ---- the C++ loops against the independent numpy implementation, disordered particles ----
@@ -195,8 +195,8 @@ def disordered_cloud(lmp, pair_options):
     "gradient nonsymmetric volume point viscosity smoothed nu v_nuv"])
 def test_matches_independent_implementation(lmp, pair_options):
     c = disordered_cloud(lmp, pair_options)
-    # density pass: rho_i = sum_j m_j W(h_i) (measured 4.4e-16) and h_i = 1.2 (m_i/rho_i)^(1/2)
-    # to the iteration tolerance 1e-10 (measured 1.2e-11)
+    # density pass: rho_i = sum_j m_j W(h_i) (measured 8.9e-16) and h_i = 1.2 (m_i/rho_i)^(1/2)
+    # to the iteration tolerance 1e-10 (measured 9.1e-11)
     assert np.abs(c["rho"] - reference.density(c["x"], c["m"], c["h"])).max() < 1e-14
     assert np.abs(c["h"] - 1.2 * np.sqrt(c["m"] / c["rho"])).max() / c["h"].max() < 2e-10
     accel, dedt = reference.viscous_operator(
@@ -204,7 +204,7 @@ def test_matches_independent_implementation(lmp, pair_options):
         symmetric="nonsymmetric" not in pair_options,
         volume="point" if "point" in pair_options else "linear",
         smoothed="smoothed" in pair_options)
-    # measured at most 1.1e-15 (acceleration) and 1.3e-15 (de/dt) relative to the maxima
+    # measured at most 9.6e-16 (acceleration) and 9.2e-16 (de/dt) relative to the maxima
     assert np.abs(c["accel"] - accel).max() / np.abs(accel).max() < 1e-13
     assert np.abs(c["dedt"] - dedt).max() / np.abs(dedt).max() < 1e-13
 

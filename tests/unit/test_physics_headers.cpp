@@ -234,8 +234,7 @@ int main()
   // the batch forms equal the one-pair forms (the batch exp and the order of the operations
   // differ by a few ulp: measured 1.9e-16 of W(0) for the values and 1.4e-16 of F(0) for the
   // gradient factors, both of whose shifts cancel towards the edge), also outside the support
-  // and with one h
-  // per entry
+  // and with one h per entry
   {
     double rsq[40], hs[40], w[40], f[40], fh[40];
     for (int k = 0; k < 40; ++k) {
