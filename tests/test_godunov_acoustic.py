@@ -98,7 +98,7 @@ def test_3d_wave_is_independent_of_the_number_of_ranks(tmp_path, nprocs):
         # atom IDs depend on the decomposition; the wave moves particles along x only
         order = np.lexsort((dump["x"], np.floor(dump["y"] * 16), np.floor(dump["z"] * 16)))
         dumps[ranks] = {key: values[order] for key, values in dump.items()}
-    # measured largest differences (x, vx, vy, rho, u): 1.1e-16, 2.6e-16, 8.3e-17, 1.1e-15,
-    # 1.1e-15 on 2 ranks; 1.1e-16, 2.4e-16, 1.5e-16, 2.0e-15, 1.1e-15 on 3 (summation order)
+    # measured largest differences (x, vx, vy, rho, u): 1.1e-16, 3.7e-16, 1.4e-16, 2.0e-15,
+    # 1.1e-15 on 2 ranks; 1.1e-16, 5.7e-16, 1.7e-16, 1.1e-15, 1.1e-15 on 3 (summation order)
     assert np.abs(dumps[1]["d_rho"] - 1.0).max() > 0.2    # a strongly nonlinear wave
     assert_same_columns(dumps[1], dumps[nprocs], ("x", "vx", "vy", "d_rho", "d_u"), 1e-14)

@@ -178,8 +178,8 @@ def test_sod_is_independent_of_the_number_of_ranks(tmp_path, nprocs):
                                 str(tmp_path / f"np{ranks}")], nprocs, cwd=os.path.dirname(INPUT))
     dumps = {ranks: by_position(read_dump(str(tmp_path / f"np{ranks}" / "sod_gsph2_50.dump")),
                                 1.0 / 50) for ranks in (1, nprocs)}
-    # Measured largest differences (x, vx, rho, u): 1.1e-16, 2.0e-15, 2.0e-15, 3.1e-15 on 2 ranks,
-    # 1.1e-16, 2.1e-15, 2.0e-15, 4.0e-15 on 3. (They were 4e-8 while a round-off velocity slope
+    # Measured largest differences (x, vx, rho, u): 2.2e-16, 1.4e-15, 1.3e-15, 3.1e-15 on 2 ranks,
+    # 1.1e-16, 2.5e-15, 1.2e-15, 3.1e-15 on 3. (They were 4e-8 while a round-off velocity slope
     # could switch its neighbour's slope off through the sign test of the Inutsuka limiter.)
     assert_same_columns(dumps[1], dumps[nprocs], ("x", "vx", "d_rho", "d_u"), 2e-14)
 

@@ -246,41 +246,72 @@ def test_input_timestep_does_not_change_an_adaptive_run(tmp_path):
         assert np.array_equal(sod_velocity(tmp_path, timestep), reference)
 
 
-def test_restart_gives_its_state_to_a_hub_of_another_id(tmp_path):
-    # Given a restart file written with the hub `sph`, when it is read with a hub `hub` and the
-    # hybrid's coefficients given again (LAMMPS keeps only a hybrid's settings), then the run
-    # continues like one long run (before: a cold gas, u = rho = 0)
-    def start():
-        lmp = fresh()
-        lmp.commands_string(lattice_commands(16, eta=1.2, margin=1.3) + SHEAR + """
-            pair_style hybrid/overlay godunov/sph order 2 sph/viscous/double-sum
-            pair_coeff * * godunov/sph 1.4
-            pair_coeff * * sph/viscous/double-sum 0.05
-            fix int all sph/godunov/integrate
-        """)
-        return lmp
+def channel(hub):
+    """A sheared channel: 16 x 16 gas (second-order GSPH, c = 1, nu = 0.02) between frozen
+    blocks moving at -0.1 and +0.1, whose lattice keeps neighbours exactly on the kernel's
+    support (h = dx). Returns (set-up commands, the commands that a restart repeats)."""
+    dx = 1.0 / 16
+    rc = 3 * np.sqrt(2) * dx * 1.3
+    wall = np.ceil(rc / dx) * dx
+    setup = f"""
+        units lj
+        dimension 2
+        boundary p f p
+        atom_style atomic
+        comm_modify vel yes
+        lattice sq 256 origin 0.5 0.5 0.0
+        region box block 0 1 {-wall} {1 + wall} -0.5 0.5 units box
+        create_box 3 box
+        region fluid block 0 1 0 1 INF INF units box
+        region bottom block 0 1 {-wall} 0 INF INF units box
+        region top block 0 1 1 {1 + wall} INF INF units box
+        create_atoms 1 region fluid
+        create_atoms 2 region bottom
+        create_atoms 3 region top
+        mass * {dx * dx}
+        group fluid type 1
+        group bottom type 2
+        group top type 3
+        velocity top set 0.1 0 0 units box
+        velocity bottom set -0.1 0 0 units box
+        pair_style hybrid/overlay godunov/sph order 2 sph/viscous/double-sum
+    """
+    repeated = f"""
+        neighbor {0.3 * dx} bin
+        fix {hub} all sph/godunov cutoff {rc}
+        pair_coeff * * godunov/sph 1.6666666666666667
+        pair_coeff * * sph/viscous/double-sum 0.02
+        fix bottom bottom sph/godunov/block vx -0.1 vy 0
+        fix top top sph/godunov/block vx 0.1 vy 0
+        fix int fluid sph/godunov/integrate
+    """
+    return setup, repeated
 
-    single = start()
-    single.command("run 20")
-    reference = per_atom(single, "v"), per_atom(single, "d_u")
+
+def test_restart_continues_one_run_under_another_hub_id(tmp_path):
+    # Given a restart file written with the hub `sph` after 200 steps of the sheared channel,
+    # when it is read with a hub `hub` (and the hybrid's coefficients given again: LAMMPS keeps
+    # only a hybrid's settings), then 200 more steps repeat one run of 400 (before: a cold gas,
+    # u = rho = 0, with a hub of another ID)
+    setup, repeated = channel("sph")
+    single = fresh()
+    state = "set type 2*3 d_rho 1.0\nset group all d_u 0.9\n"
+    single.commands_string(setup + repeated + state + "run 400")
+    reference = per_atom(single, "v"), per_atom(single, "d_u"), per_atom(single, "d_rho")
     single.close()
-    first = start()
-    first.commands_string(f"run 10\nwrite_restart {tmp_path / 'hub.restart'}")
+    first = fresh()
+    first.commands_string(setup + repeated + state +
+                          f"run 200\nwrite_restart {tmp_path / 'channel.restart'}")
     first.close()
     second = fresh()
-    second.commands_string(f"""
-        read_restart {tmp_path / 'hub.restart'}
-        comm_modify vel yes
-        neighbor {0.3 / 16} bin
-        fix hub all sph/godunov cutoff {3 * np.sqrt(2) * 1.2 * 1.3 / 16} eta 1.2
-        pair_coeff * * godunov/sph 1.4
-        pair_coeff * * sph/viscous/double-sum 0.05
-        fix int all sph/godunov/integrate
-        run 10
-    """)
-    # measured: 4.4e-16 in v, 0 in u (the summation order of the rebuilt neighbour lists)
-    assert np.abs(per_atom(second, "v") - reference[0]).max() < 2e-15
-    assert np.abs(per_atom(second, "d_u") - reference[1]).max() < 2e-15
+    second.commands_string(f"read_restart {tmp_path / 'channel.restart'}\ncomm_modify vel yes\n" +
+                           channel("hub")[1] + "run 200")
+    # measured: 6.9e-16 in v, 1.4e-15 in u and rho (the summation order of the rebuilt
+    # neighbour lists); 3.5e-8, 1.6e-7 and 3.9e-5 while the kernel's gradient did not vanish
+    # at 3h, where the blocks' lattice neighbours sit
+    assert np.abs(per_atom(second, "v") - reference[0]).max() < 1e-14
+    assert np.abs(per_atom(second, "d_u") - reference[1]).max() < 1e-14
+    assert np.abs(per_atom(second, "d_rho") - reference[2]).max() < 1e-14
     second.close()
 
 
