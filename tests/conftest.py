@@ -23,6 +23,13 @@ def lmp():
     instance.close()
 
 
+def expect_error(lmp, commands, message):
+    """The commands stop with a LAMMPS error whose text contains message."""
+    with pytest.raises(Exception) as caught:
+        lmp.commands_string(commands)
+    assert message in str(caught.value), str(caught.value)
+
+
 def lattice_commands(n, *, eta=1.0, kernel="gaussian", mutual=True, dims=2, margin=1.02,
                      cross=None):
     """Input commands for particles at the cell centres (spacing 1/n, rho = 1) of a periodic box

@@ -3,7 +3,7 @@ one table of (set-up, input, expected message), to grow with every new case."""
 
 import pytest
 
-from conftest import lattice_commands
+from conftest import expect_error, lattice_commands
 
 # 20 random atoms in a 2d box, no SPH styles yet
 RANDOM_ATOMS = """
@@ -20,6 +20,9 @@ mass 1 1.0
 SETUPS = {
     "box": RANDOM_ATOMS,                                  # atoms, no SPH styles
     "hub": lattice_commands(8),                           # an 8 x 8 lattice and fix sph/godunov
+    "one atom": RANDOM_ATOMS.replace("create_atoms 1 random 20 4711 box",
+                                     "create_atoms 1 single 0.5 0.5 0").replace("mass 1 1.0",
+                                                                                 "mass 1 0.0039"),
     "two types": """
         units lj
         dimension 2
@@ -118,6 +121,8 @@ ERRORS = [
     # ---- the smoothing length --------------------------------------------------------
     ("hub", "unfix sph\nfix sph all sph/godunov cutoff 0.27 eta 2.0\n" + VISCOUS + "run 0",
      "raise the cutoff of fix sph/godunov"),
+    ("one atom", "fix sph all sph/godunov cutoff 0.27\n" + VISCOUS + "run 0",
+     "atom 1 is isolated: 0 neighbours inside radius"),
 ]
 
 
@@ -125,7 +130,5 @@ ERRORS = [
                          ids=[f"{k}: {row[1].splitlines()[0][:40]}" for k, row in enumerate(ERRORS)])
 def test_bad_input_is_named(lmp, setup, commands, message):
     lmp.commands_string(SETUPS[setup])
-    with pytest.raises(Exception) as caught:
-        lmp.commands_string(commands)
-    assert message in str(caught.value), str(caught.value)
+    expect_error(lmp, commands, message)
 

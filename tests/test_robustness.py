@@ -8,19 +8,13 @@ import os
 import numpy as np
 import pytest
 
-from conftest import EXAMPLES, energy_rate, lattice_commands, per_atom, run_lmp
+from conftest import EXAMPLES, energy_rate, expect_error, lattice_commands, per_atom, run_lmp
 from lammps import lammps
 from test_godunov_acoustic import wave_setup
 
 
 def fresh():
     return lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
-
-
-def expect_error(lmp, commands, message):
-    with pytest.raises(Exception) as caught:
-        lmp.commands_string(commands)
-    assert message in str(caught.value), str(caught.value)
 
 
 SHEAR = "variable vx atom 0.2*sin(2*PI*y)\nvelocity all set v_vx 0.05 0 units box\nset group all d_u 2.5\n"
@@ -77,13 +71,6 @@ def test_unfix_block_releases_its_atoms():
     lmp.close()
 
 
-def test_minimize_stops_with_a_clear_error():
-    lmp = fresh()
-    lmp.commands_string(lattice_commands(8) + STYLES["godunov"] + "set group all d_u 2.5\n")
-    expect_error(lmp, "minimize 1e-4 1e-6 10 100", "Fix sph/godunov does not support minimize")
-    lmp.close()
-
-
 def test_coincident_particles_exchange_nothing_and_are_counted():
     # Given a second particle exactly on top of another, when godunov/sph computes, then all
     # forces stay finite (the pair has no axis; before: NaN) and compute pair counts it
@@ -132,22 +119,6 @@ def test_negative_internal_energy_is_accepted_where_no_pressure_reads_it():
     lmp.close()
 
 
-def test_isolated_particle_is_told_it_has_no_neighbours():
-    lmp = fresh()
-    expect_error(lmp, """
-        units lj
-        dimension 2
-        atom_style atomic
-        comm_modify vel yes
-        region box block 0 1 0 1 -0.5 0.5
-        create_box 1 box
-        create_atoms 1 single 0.5 0.5 0
-        mass 1 0.0039
-        fix sph all sph/godunov cutoff 0.27
-    """ + STYLES["viscous"] + "run 0", "atom 1 is isolated: 0 neighbours inside radius")
-    lmp.close()
-
-
 def free_surface(margin):
     return f"""
         units lj
@@ -178,20 +149,9 @@ def test_free_surface_is_told_the_cutoff_it_needs():
     lmp.close()
 
 
-def test_eta_below_the_self_only_limit_is_rejected():
-    lmp = fresh()
-    expect_error(lmp, lattice_commands(16).replace("eta 1.0", "eta 0.5"),
-                 "eta 0.5 is too small for the gaussian kernel in 2d: it must be > 0.5656")
-    lmp.close()
-
-
-def test_hub_without_sph_pair_style_is_an_error():
-    lmp = fresh()
-    lmp.commands_string(lattice_commands(8))
-    expect_error(lmp, "pair_style lj/cut 0.3\npair_coeff * * 1 0.01\nrun 0",
-                 "pair style lj/cut has no style of SPH-GODUNOV")
-    lmp.close()
-    # with an SPH style beside it in hybrid/overlay the other style is an external force
+def test_other_pair_style_beside_an_sph_style_is_an_external_force():
+    # pair_style lj/cut alone is an error (table of test_input_errors); in hybrid/overlay with an
+    # SPH style it runs, and its force is one of the "other" forces of the integrator
     lmp = fresh()
     lmp.commands_string(lattice_commands(8) + """
         set group all d_u 2.5

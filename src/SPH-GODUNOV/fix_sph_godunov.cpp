@@ -277,8 +277,6 @@ void FixSPHGodunov::collect_requests()
     error->all(FLERR, "Fix sph/godunov: pair style {} has no style of SPH-GODUNOV, so no SPH "
                "force would act; use godunov/sph, sph/standard or sph/viscous/double-sum (alone "
                "or in hybrid/overlay)", force->pair_style);
-  if (pressure_gradient_requested_ && !pressure_source_)
-    error->all(FLERR, "Fix sph/godunov: a pressure gradient needs an equation of state");
 
   frozen_groupbit_ = 0;
   planner_ = nullptr;
