@@ -26,6 +26,9 @@ def test_plugin_reports_the_host_version(tmp_path):
     assert "sph/viscous/double-sum" in result.stdout
     assert "compiled for LAMMPS version" not in result.stdout
     assert "LAMMPS (22 Jul 2025" in result.stdout
+    # the plugin folder is on LAMMPS_PLUGIN_PATH once (the entry point of the wheel's lmp takes
+    # out what importing the package put there; it was loaded twice)
+    assert result.stdout.count("Loaded 1 plugins") == 1, result.stdout
 
 
 def test_plugin_load_into_a_plain_lammps(tmp_path):

@@ -10,7 +10,7 @@ import ctypes
 import os
 from importlib import metadata
 
-__all__ = ["plugin_dir", "plugin_file", "lammps", "STYLES"]
+__all__ = ["plugin_dir", "plugin_file", "lammps_plugin_dir", "lammps", "STYLES"]
 
 STYLES = {
     "pair": ["godunov/sph", "sph/standard", "sph/viscous/double-sum"],
@@ -39,10 +39,23 @@ def _load_mpi():
             return
 
 
+def _plugin_path():
+    return [p for p in os.environ.get("LAMMPS_PLUGIN_PATH", "").split(":") if p]
+
+
 def _add_plugin_path():
-    paths = [p for p in os.environ.get("LAMMPS_PLUGIN_PATH", "").split(":") if p]
+    paths = _plugin_path()
     if plugin_dir() not in paths:
         os.environ["LAMMPS_PLUGIN_PATH"] = ":".join([plugin_dir()] + paths)
+
+
+def lammps_plugin_dir():
+    """The `lammps.plugins` entry point of the wheel's lmp command, which puts the folder it
+    returns on LAMMPS_PLUGIN_PATH itself: importing this package has put it there already, so
+    it is taken out again, or LAMMPS would load the plugin twice."""
+    paths = [p for p in _plugin_path() if p != plugin_dir()]
+    os.environ["LAMMPS_PLUGIN_PATH"] = ":".join(paths)
+    return plugin_dir()
 
 
 _load_mpi()
