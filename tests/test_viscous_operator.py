@@ -91,6 +91,34 @@ def test_uniform_flow_has_no_viscous_effect(lmp):
     assert np.abs(dudt).max() == 0.0
 
 
+def test_nonsymmetric_gradient_is_not_galilean_invariant_on_disordered_particles():
+    """A uniform flow of 0.5 on a 24 x 24 lattice displaced by up to 0.15 dx: no acceleration
+    with the symmetric gradient (eq. 15), and up to 1.41 (rms 0.47) with the nonsymmetric one
+    (eq. 16), against the real signal of a sine shear of amplitude 0.1 (0.42 at most, exact 0.395),
+    as its doc page says (measured)."""
+    from lammps import lammps
+
+    def largest_acceleration(options, velocity):
+        instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+        dx = periodic_lattice(instance, 24, margin=1.3)
+        instance.commands_string(f"""
+            displace_atoms all random {0.15 * dx} {0.15 * dx} 0 9127 units box
+            pair_style sph/viscous/double-sum {options}
+            pair_coeff * * 0.1
+            {velocity}
+            run 0
+        """)
+        accel = per_atom(instance, "f") / (dx * dx)
+        instance.close()
+        return np.abs(accel).max()
+
+    uniform = "velocity all set 0.5 0 0 units box"
+    shear = "variable vx atom 0.1*sin(2*PI*y)\nvelocity all set v_vx 0 0 units box"
+    assert largest_acceleration("", uniform) == 0.0
+    assert largest_acceleration("gradient nonsymmetric", uniform) > 1.35
+    assert largest_acceleration("", shear) < 0.43
+
+
 @pytest.mark.parametrize("n, threshold", [(24, 7.22e-2), (48, 1.96e-2)])
 def test_spline_kernel_sine_shear(lmp, n, threshold):
     # cubic spline, h = 1.5 dx: measured relative rms error 7.146e-2 at 24^2, 1.942e-2 at 48^2
