@@ -43,6 +43,16 @@ endfunction()
 
 set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree (its src folder) to build the plugin against")
 
+# The PyPI wheel ships a CMake config (lammps/cmake/LAMMPS) whose targets point one folder too
+# high (LAMMPS::lmp at site-packages/lmp): -DLAMMPS_DIR pointing there takes the wheel route.
+if(LAMMPS_DIR AND EXISTS "${LAMMPS_DIR}/../../include/lammps/lammps.h"
+   AND EXISTS "${LAMMPS_DIR}/../../liblammps.so.0")
+  message(STATUS "SPH-GODUNOV: ${LAMMPS_DIR} is the config of the PyPI lammps wheel, whose "
+                 "targets do not resolve; building against the wheel of the Python found by CMake")
+  unset(LAMMPS_DIR)
+  unset(LAMMPS_DIR CACHE)
+endif()
+
 # ---- host LAMMPS -------------------------------------------------------------
 if(LAMMPS_SOURCE_DIR)
   find_package(MPI REQUIRED COMPONENTS CXX)

@@ -1,0 +1,56 @@
+"""The CMake routes of README.md: the plugin built with plain CMake in the environment of the
+wheel loads into the wheel's own binary with `plugin load` and runs; -DLAMMPS_DIR pointing at
+the wheel's CMake config configures too."""
+
+import os
+import shutil
+import subprocess
+import sys
+from importlib import metadata
+
+import lammps
+import pytest
+
+from conftest import REPO, lattice_commands
+
+
+def environment():
+    """PATH with this Python first (CMake finds the wheel through it), no plugin path, and
+    MPICH's library for the wheel's binary."""
+    env = {k: v for k, v in os.environ.items() if k != "LAMMPS_PLUGIN_PATH"}
+    env["PATH"] = os.path.dirname(sys.executable) + os.pathsep + env.get("PATH", "")
+    mpi_lib = next(f for f in metadata.files("mpich") if str(f).endswith("libmpi.so.12"))
+    env["LD_LIBRARY_PATH"] = os.path.dirname(str(mpi_lib.locate()))
+    return env
+
+
+def cmake(*args, cwd=None):
+    result = subprocess.run(["cmake", *args], cwd=cwd, env=environment(), capture_output=True,
+                            text=True, timeout=600)
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    return result.stdout
+
+
+@pytest.mark.skipif(shutil.which("cmake") is None, reason="needs cmake")
+def test_plain_cmake_build_loads_into_the_wheel(tmp_path):
+    build = tmp_path / "build"
+    cmake("-S", REPO, "-B", str(build))
+    cmake("--build", str(build), "-j", "2")
+    plugin = build / "sphgodunovplugin.so"
+    script = tmp_path / "in.load"
+    script.write_text(f"plugin load {plugin}\n" + lattice_commands(8) +
+                      "pair_style sph/viscous/double-sum\npair_coeff * * 0.1\n"
+                      "fix int all sph/godunov/integrate\nrun 2\n")
+    binary = os.path.join(os.path.dirname(lammps.__file__), "lmp")
+    result = subprocess.run([binary, "-in", str(script), "-log", "none"], env=environment(),
+                            capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    assert "Loading plugin: SPH-GODUNOV" in result.stdout and "Loop time" in result.stdout
+
+
+@pytest.mark.skipif(shutil.which("cmake") is None, reason="needs cmake")
+def test_lammps_dir_of_the_wheel_configures(tmp_path):
+    config = os.path.join(os.path.dirname(lammps.__file__), "cmake", "LAMMPS")
+    out = cmake("-S", REPO, "-B", str(tmp_path / "build"), f"-DLAMMPS_DIR={config}")
+    assert "is the config of the PyPI lammps wheel" in out
+    assert 'host LAMMPS version "22 Jul 2025"' in out
