@@ -136,3 +136,18 @@ def test_three_dimensional_sine_shear(lmp):
     assert error < 0.1873
     assert np.abs(per_atom(lmp, "d_rho") - 1.0).max() < 4.5e-4   # measured 4.24e-4
     assert np.abs(accel[:, 1:]).max() < 1e-12
+
+
+def test_progress_of_a_run_to_until(lmp):
+    # f_int[4]: wall seconds since the run began; f_int[5]: wall seconds still to go to until
+    # at the pace so far, [4] (until - t)/(t - t_start); 0 once until is reached
+    decaying_shear(lmp)
+    lmp.command("fix int all sph/godunov/integrate cvisc 0.125 until 0.2")
+    lmp.command("run 30")
+    elapsed, remaining = lmp.extract_fix("int", 0, 1, 3), lmp.extract_fix("int", 0, 1, 4)
+    t, dt = lmp.get_thermo("time"), lmp.get_thermo("dt")
+    assert elapsed > 0.0 and 30 * dt < 0.2
+    assert remaining == pytest.approx(elapsed * (0.2 - t) / t, rel=0.05)   # wall clock moves
+    lmp.command("run 100000")
+    assert lmp.get_thermo("time") == pytest.approx(0.2, abs=1e-14)
+    assert lmp.extract_fix("int", 0, 1, 4) == 0.0

@@ -10,6 +10,7 @@
 #include "modify.h"
 #include "output.h"
 #include "pair.h"
+#include "platform.h"
 #include "timer.h"
 #include "update.h"
 
@@ -29,7 +30,8 @@ static constexpr double VISCOUS_STABLE = 3.0;
 
 FixSPHGodunovIntegrate::FixSPHGodunovIntegrate(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), hub_(nullptr), cvisc_(0.125), ccfl_(0.3), dtmax_(NO_LIMIT), adapt_(true), until_(NO_LIMIT),
-    dt_viscous_(NO_LIMIT), dt_signal_(NO_LIMIT), last_dt_(0.0)
+    dt_viscous_(NO_LIMIT), dt_signal_(NO_LIMIT), last_dt_(0.0), run_start_wall_(0.0),
+    run_start_time_(0.0)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -59,7 +61,7 @@ FixSPHGodunovIntegrate::FixSPHGodunovIntegrate(LAMMPS *lmp, int narg, char **arg
   time_integrate = 1;
   restart_global = 1;
   vector_flag = 1;
-  size_vector = 3;
+  size_vector = 5;
   global_freq = 1;
   extvector = 0;
 }
@@ -88,6 +90,8 @@ void FixSPHGodunovIntegrate::init()
 
 void FixSPHGodunovIntegrate::setup(int)
 {
+  run_start_wall_ = platform::walltime();
+  run_start_time_ = current_time();
   if (std::isfinite(until_) && comm->me == 0) {
     const double now = current_time();
     if (until_ < now - 1.0e-10 * std::max(std::fabs(until_), update->dt))
@@ -220,11 +224,22 @@ void FixSPHGodunovIntegrate::set_timestep()
 }
 
 /* ----------------------------------------------------------------------
-   [1] dt, [2] viscous limit, [3] signal (CFL) limit; a limit with no source is 0
+   [1] dt, [2] viscous limit, [3] signal (CFL) limit (a limit with no source
+   is 0), [4] wall seconds since the run began, [5] wall seconds still to go
+   to the until time at the pace so far (0 without until or before a step);
+   the wall times are rank 0's on every rank
 ------------------------------------------------------------------------- */
 
 double FixSPHGodunovIntegrate::compute_vector(int n)
 {
+  if (n >= 3) {
+    double wall = platform::walltime() - run_start_wall_;
+    MPI_Bcast(&wall, 1, MPI_DOUBLE, 0, world);
+    if (n == 3) return wall;
+    const double now = current_time(), done = now - run_start_time_;
+    if (!std::isfinite(until_) || done <= 0.0) return 0.0;
+    return std::max(0.0, wall * (until_ - now) / done);
+  }
   const double value = n == 0 ? update->dt : (n == 1 ? dt_viscous_ : dt_signal_);
   return std::isfinite(value) ? value : 0.0;
 }

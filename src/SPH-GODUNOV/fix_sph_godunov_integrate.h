@@ -42,6 +42,7 @@ class FixSPHGodunovIntegrate : public Fix, public FixSPHGodunov::StepPlanner {
   double until_;                     // end time of the run, or infinity
   double dt_viscous_, dt_signal_;    // the two limits of the last step
   double last_dt_;                   // length of the last step taken, 0 before the first
+  double run_start_wall_, run_start_time_;    // wall clock and simulated time at setup
 
   void set_timestep();
   double current_time() const;
