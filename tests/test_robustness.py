@@ -4,6 +4,8 @@ too narrow, a hub without SPH pair styles or an integrator that is not ours, the
 timestep, restarts under another ID, external forces and the internal energy."""
 
 import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -296,6 +298,24 @@ def test_examples_print_no_warning(tmp_path, example):
                       "-var", "tend", "0.01", "-var", "out", str(tmp_path)], cwd=folder)
     assert result.returncode == 0, result.stdout[-2000:]
     assert "WARNING" not in result.stdout, result.stdout
+
+
+def test_couette_warns_where_the_kernel_covers_the_gap(tmp_path):
+    # at n = 3 the double sum reaches 2.44 (rc + 3h), more than the whole gap
+    result = run_lmp(["-in", "in.couette", "-log", "none", "-nocite", "-var", "n", "3",
+                      "-var", "tend", "0.01", "-var", "out", str(tmp_path)],
+                     cwd=os.path.join(EXAMPLES, "couette"))
+    assert result.returncode == 0, result.stdout[-2000:]
+    assert "WARNING: in.couette: at n = 3 the double sum reaches" in result.stdout
+
+
+def test_plots_name_the_extra_they_need(tmp_path):
+    # a Python without matplotlib (hidden here by a None entry in sys.modules)
+    code = ("import sys; sys.modules['matplotlib'] = None\n"
+            "import sphgodunov.plots\n")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert result.returncode != 0
+    assert 'pip install "sphgodunov[plot]"' in result.stderr
 
 
 # ---- the work of external forces goes to the kinetic energy, not to u --------------------

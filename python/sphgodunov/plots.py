@@ -1,6 +1,10 @@
 """Figures of the examples: matplotlib without a display, and one way to write them."""
 
-import matplotlib
+try:
+    import matplotlib
+except ImportError as missing:
+    raise SystemExit('the plot scripts need matplotlib: pip install "sphgodunov[plot]" (or '
+                     'pip install ".[plot]" in the checkout)') from missing
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402,F401  (the examples draw with it)
