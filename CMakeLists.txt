@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 # SPH-GODUNOV: Godunov SPH with physical shear viscosity as a LAMMPS plugin.
 #
 # Host LAMMPS, in order of precedence:

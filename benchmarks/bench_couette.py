@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Benchmark (not a test): microseconds per particle per step of the viscosity-only Couette
 flow of examples/couette at n = 100 (1e4 fluid + 4e3 block particles) on 1 and 2 MPI ranks.
 

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Benchmark (not a test): microseconds per particle per step of godunov/sph alone, the viscosity
 alone, both (hybrid/overlay), standard SPH, and LAMMPS's own pair sph/idealgas (SPH package,
 atom_style sph) on the same periodic particle set with the same neighbour radius, at about 1e4

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Benchmark (not a test): the cost per particle per step and the smoothing-length passes over
 long sheared runs, where neighbours keep crossing the kernel support.
 

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Benchmark (not a test): what accuracy costs in time on the Sod shock tube (examples/sod).
 Every scheme runs the same tube to t = 0.15; the table gives its L1 errors against the exact
 solution and its cost in microseconds per particle per step and in total seconds, from the

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Shared set-ups for the SPH-GODUNOV test suite: one LAMMPS instance per test."""
 
 import os

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """An independent numpy implementation of the SPH-GODUNOV viscous operator, written from
 method-notes sections 2-3 (O(N^2), 2D, periodic unit box with minimum images), to check
 the C++ pair loops on disordered particle sets to round-off."""

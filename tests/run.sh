@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 # The test command: set up .venv from scratch if needed (tools/setup.sh), then run the suite,
 # MPI tests on 2 and 3 ranks included. Extra arguments go to pytest.
 set -euo pipefail

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """The CMake routes of README.md: the plugin built with plain CMake in the environment of the
 wheel loads into the wheel's own binary with `plugin load` and runs; -DLAMMPS_DIR pointing at
 the wheel's CMake config configures too."""

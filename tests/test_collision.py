@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Head-on collision of two cold streams at Mach 10 (examples/collision/in.collision):
 finite, energy-conserving, post-shock density at the Rankine-Hugoniot value, and the streams
 stopped at the contact plane by the Riemann solver alone."""

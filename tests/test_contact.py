@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Contact discontinuity with density contrast 4 in pressure balance (examples/contact):
 the pressure blip and the spurious velocities of GSPH against standard SPH."""
 

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Plane Couette flow, viscosity only (Cha & Wood Secs. 4.1-4.2, Fig. 1), against eq. (26):
 the example input examples/couette/in.couette run through the LAMMPS Python module."""
 

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Every example in docs/*.rst runs: each paragraph of a page's Examples block replaces the
 page's own line in a small complete set-up, which then runs a few steps."""
 

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Time integration: exact total-energy conservation of the viscous heating, the simulated
 clock under a varying timestep, restart and continue, 3D."""
 

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """A standing sound wave through pair_style godunov/sph in 2D and 3D: its frequency against
 omega = c k, and the total energy, through the whole particle code."""
 

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """pair_style godunov/sph and sph/standard without time integration: a uniform state feels no
 force, momentum and energy rates cancel pair by pair, the isothermal option, GPH, bad input."""
 

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """pair_style godunov/sph and sph/standard on the Sod shock tube (examples/sod/in.sod) against
 the exact Riemann solution, and the hard "123" problem through the particle code."""
 

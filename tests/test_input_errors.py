@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Bad input stops with a LAMMPS error that names the command and the value, never a crash:
 one table of (set-up, input, expected message), to grow with every new case."""
 

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Builds and runs the C++ unit tests of the physics headers (no LAMMPS involved)."""
 
 import os

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """The plugin loads into the wheel's LAMMPS, registers its styles, and matches the host version."""
 
 import os
@@ -45,3 +46,16 @@ def test_plugin_load_into_a_plain_lammps(tmp_path):
     assert result.returncode == 0, result.stdout + result.stderr
     assert "fix style plugin sph/godunov/integrate" in result.stdout
     assert "Loading plugin" in result.stdout
+
+
+def test_every_source_file_names_the_licence():
+    """GPL-2.0-or-later (LICENSE), compatible with the GPL-2.0 of LAMMPS, which loads it."""
+    import glob
+    from conftest import REPO
+    assert "GNU GENERAL PUBLIC LICENSE" in open(os.path.join(REPO, "LICENSE")).read()
+    patterns = ["src/SPH-GODUNOV/*", "tests/*.py", "tests/unit/*.cpp", "python/sphgodunov/*.py",
+                "benchmarks/*.py", "examples/*/*.py", "examples/*/*.sh", "tools/*.sh"]
+    files = [f for p in patterns for f in glob.glob(os.path.join(REPO, p))]
+    assert len(files) > 50
+    unlicensed = [f for f in files if "GPL-2.0-or-later: see LICENSE" not in open(f).read()]
+    assert not unlicensed, unlicensed

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """The usage lines of README.md run as written, from examples/couette as the README says (in a
 copy of it, so that their output stays out of the checkout)."""
 

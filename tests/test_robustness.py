@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Inputs users really write: pair styles redefined between runs, fixes removed, minimize, two
 particles at one place, NaN or negative state, isolated particles and free surfaces, a kernel
 too narrow, a hub without SPH pair styles or an integrator that is not ours, the input's

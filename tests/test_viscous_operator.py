@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Operator checks of pair_style sph/viscous/double-sum (method-notes section 5): run 0 on a
 lattice with an analytic velocity field, no time integration."""
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 # Creates .venv with the pinned host LAMMPS wheel, its MPICH, Eigen and the test tools
 # (requirements.txt), then builds the plugin against that host and installs it into .venv.
 set -euo pipefail

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Density and velocity of in.collision runs against the exact Riemann solution (two shocks
 moving out of the contact plane at x = 0).
 

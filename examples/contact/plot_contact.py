@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Pressure and speed against y of in.contact runs: the exact state is p = 1 and v = 0.
 
 usage: python plot_contact.py out/contact_gsph2_32.dump out/contact_sph_32.dump [--png contact.png]

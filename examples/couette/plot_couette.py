@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Draw Fig. 1 of Cha & Wood: v_x against y of the fluid particles at each output time of
 in.couette (points) with eq. (26) (lines).
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 # Sets up .venv (tools/setup.sh), runs the Couette example of Fig. 1 and draws it.
 #   N (50) particles across the gap (the paper: 100), NU (0.1) viscosity, NP (2) MPI ranks,
 #   TEND (0.5) in t_nu

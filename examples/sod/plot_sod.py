@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Density, velocity and pressure of in.sod runs against the exact Riemann solution.
 
 usage: python plot_sod.py out/sod_gsph2_200.dump [more dumps ...] [--t 0.15] [--png sod.png]

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Analytic solutions the examples and tests compare with (Cha & Wood; method-notes)."""
 
 import numpy as np

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Reading and scoring the profiles that examples/couette/in.couette writes."""
 
 import glob

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Figures of the examples: matplotlib without a display, and one way to write them."""
 
 try:

@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Exact solution of the Riemann problem of an ideal gas (Toro 2009, ch. 4), independent of
 the C++ solver: used as the reference of the shock-tube examples and tests."""
 

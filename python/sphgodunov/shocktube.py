@@ -1,3 +1,4 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """The shock-tube set-ups of the examples and their error norms against the exact solution."""
 
 import numpy as np

@@ -1,4 +1,5 @@
 // SPH-GODUNOV: fix sph/godunov, the hub that owns the SPH state and the order of the passes.
+// Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 
 #include "fix_sph_godunov.h"
 

@@ -9,6 +9,7 @@
    each followed by forward communication to the ghost atoms; after the pair
    styles, the SPH forces and de/dt of ghost atoms go back to their owners and
    the SPH forces join atom->f.
+   Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS

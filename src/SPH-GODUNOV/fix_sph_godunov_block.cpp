@@ -1,4 +1,5 @@
 // SPH-GODUNOV: fix sph/godunov/block, a boundary block with a prescribed velocity.
+// Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 
 #include "fix_sph_godunov_block.h"
 

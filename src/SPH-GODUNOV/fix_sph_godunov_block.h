@@ -3,6 +3,7 @@
    whose velocity is prescribed every step (constants or equal-/atom-style
    variables of time and position), moved with it, never integrated as
    fluid, and still part of every SPH sum (no-slip walls, Cha & Wood Sec. 4.1).
+   Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS

@@ -1,4 +1,5 @@
 // SPH-GODUNOV: fix sph/godunov/integrate (docs/design.md, "Total energy of the GSPH step").
+// Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 
 #include "fix_sph_godunov_integrate.h"
 

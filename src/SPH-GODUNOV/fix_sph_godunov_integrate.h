@@ -4,6 +4,7 @@
    every step from the stability limits of the pair styles. The work of the
    SPH pair forces is exchanged with u, that of every other force (fixes,
    other pair styles) goes to the kinetic energy alone.
+   Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS

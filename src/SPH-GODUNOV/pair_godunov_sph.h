@@ -2,6 +2,7 @@
    SPH-GODUNOV: pair_style godunov/sph, the Godunov SPH hydrodynamics of
    Inutsuka (2002) in the form of Cha & Wood eqs. (6)-(8): a Riemann problem
    on the axis of every pair, first or second order.
+   Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
 #ifdef PAIR_CLASS

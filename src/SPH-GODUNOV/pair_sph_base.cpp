@@ -1,4 +1,5 @@
 // SPH-GODUNOV: the shared part of the package's pair styles.
+// Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 
 #include "pair_sph_base.h"
 

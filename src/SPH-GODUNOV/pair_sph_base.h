@@ -2,6 +2,7 @@
    SPH-GODUNOV: what every pair style of the package shares (not a style
    itself): the hub, the half neighbour list with the hub's cutoff, and one
    parameter per atom type set by pair_coeff I I value and kept in restarts.
+   Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PAIR_SPH_BASE_H

@@ -1,4 +1,5 @@
 // SPH-GODUNOV: the shared part of the hydrodynamic pair styles.
+// Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 
 #include "pair_sph_hydro_base.h"
 

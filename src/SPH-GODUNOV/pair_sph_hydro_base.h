@@ -2,6 +2,7 @@
    SPH-GODUNOV: what the hydrodynamic pair styles share (not a style itself):
    gamma per atom type or an isothermal sound speed, and the equation of
    state they give fix sph/godunov.
+   Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PAIR_SPH_HYDRO_BASE_H

@@ -1,4 +1,5 @@
 // SPH-GODUNOV: pair_style sph/standard (Monaghan 1992).
+// Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 
 #include "pair_sph_standard.h"
 

@@ -3,6 +3,7 @@
    artificial viscosity alpha, beta, on the density, smoothing lengths,
    kernel and integrator of fix sph/godunov: the reference that GSPH is
    compared with (Cha & Wood Sec. 4.5).
+   Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
 #ifdef PAIR_CLASS

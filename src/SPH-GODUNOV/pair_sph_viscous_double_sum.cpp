@@ -1,4 +1,5 @@
 // SPH-GODUNOV: pair_style sph/viscous/double-sum (Cha & Wood, Sec. 3; method-notes section 3).
+// Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 
 #include "pair_sph_viscous_double_sum.h"
 

@@ -1,5 +1,6 @@
 /* -*- c++ -*- -------------------------------------------------------------
    SPH-GODUNOV: equations of state. Dependency free.
+   Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
 #ifndef SPH_GODUNOV_EOS_H

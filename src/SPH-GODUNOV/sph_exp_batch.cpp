@@ -1,4 +1,5 @@
 // SPH-GODUNOV: exp(-x) over an array (see sph_exp_batch.h). Built with -ffast-math and
+// Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 // -fopenmp-simd (CMakeLists.txt) so that the loop may call a vector exp.
 
 #include "sph_exp_batch.h"

@@ -3,6 +3,7 @@
 
    The PyPI wheel does not ship LAMMPS's lammpsplugin.h, so the C struct the
    host's plugin loader reads is declared here with the same layout.
+   Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
 #ifndef SPH_GODUNOV_PLUGIN_API_H

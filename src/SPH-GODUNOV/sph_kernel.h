@@ -7,6 +7,7 @@
      gradient_factor  F(r, h) = (1/r) dW/dr, so grad_i W(x_i - x_j, h) = F (x_i - x_j)
      values, gradient_factors   the same for a batch of neighbours (the Gaussian's exp then
                       runs over the batch, sph_exp_batch.cpp)
+   Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
 #ifndef SPH_GODUNOV_KERNEL_H

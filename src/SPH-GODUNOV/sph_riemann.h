@@ -5,6 +5,7 @@
    are the components along e_ij = (x_i - x_j)/|x_i - x_j|. The solver
    return the star pressure and velocity and never a NaN or a negative p*
    (for positive input densities and pressures).
+   Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
 #ifndef SPH_GODUNOV_RIEMANN_H

@@ -4,6 +4,7 @@
 
    A pair's slope along e_ij is limited against the pair difference D = q_i - q_j
    over the separation Delta; delta = slope * Delta.
+   Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
 #ifndef SPH_GODUNOV_SLOPE_LIMITER_H

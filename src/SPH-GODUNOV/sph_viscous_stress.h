@@ -1,5 +1,6 @@
 /* -*- c++ -*- -------------------------------------------------------------
    SPH-GODUNOV: the shear-stress tensor of the paper, eq. (10). Depends on Eigen only.
+   Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
 #ifndef SPH_GODUNOV_VISCOUS_STRESS_H

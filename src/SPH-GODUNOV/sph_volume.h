@@ -2,6 +2,7 @@
    SPH-GODUNOV: V^2_ij(h), the integral of the squared specific volume along
    the pair axis (Inutsuka 2002, eqs. 61-64; method-notes section 2).
    Dependency free.
+   Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
 #ifndef SPH_GODUNOV_VOLUME_H

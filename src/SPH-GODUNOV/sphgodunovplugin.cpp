@@ -1,4 +1,5 @@
 // SPH-GODUNOV plugin registration: creators and one lammpsplugin_init, nothing else.
+// Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 
 #include "sph_godunov_plugin_api.h"
 #include "sph_godunov_version.h"

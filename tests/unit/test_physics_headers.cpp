@@ -1,4 +1,5 @@
 // Unit tests of the dependency-free physics headers (kernels, V^2_ij, shear stress).
+// Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 // Built and run by tests/test_physics_headers.py; prints "N passed, M failed".
 
 #include "sph_eos.h"
