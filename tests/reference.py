@@ -1,6 +1,6 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """An independent numpy implementation of the SPH-GODUNOV viscous operator, written from
-method-notes sections 2-3 (O(N^2), 2D, periodic unit box with minimum images), to check
+docs/theory.md sections 2-3 (O(N^2), 2D, periodic unit box with minimum images), to check
 the C++ pair loops on disordered particle sets to round-off."""
 
 import numpy as np
@@ -31,7 +31,7 @@ def separations(x):
 
 def viscous_operator(x, v, m, rho, h, nu, *, symmetric=True, volume="linear",
                      smoothed=False, mutual=np.sqrt(2.0), trace=2.0 / 3.0):
-    """Acceleration (eqs. 15-18) and total-energy rate de/dt (method-notes section 3)."""
+    """Acceleration (eqs. 15-18) and total-energy rate de/dt (docs/theory.md section 3)."""
     d = separations(x)
     r2 = np.sum(d * d, axis=-1)
     np.fill_diagonal(r2, np.inf)          # no self pair

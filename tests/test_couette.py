@@ -28,7 +28,7 @@ def run_couette(folder, n, nu, times, hydro=False):
 
 
 # Given the paper's set-up at 32 x 32, when it runs to 0.05 and 0.15 t_nu, then the rms error
-# against eq. (26) in units of v0 is at the level method-notes gives for a correct double sum
+# against eq. (26) in units of v0 is at the level docs/theory.md section 5 gives for a correct double sum
 # (about 1e-3 to 3e-3; a factor-2 error in eta gives 0.1). Measured:
 #   nu = 1.0: 2.668e-3 at 0.05 t_nu, 1.739e-3 at 0.15 t_nu
 #   nu = 0.1: 2.668e-3 at 0.05 t_nu, 1.720e-3 at 0.15 t_nu

@@ -6,6 +6,8 @@ import subprocess
 import sys
 from importlib import metadata
 
+import pytest
+
 import sphgodunov
 from conftest import run_lmp
 
@@ -59,3 +61,20 @@ def test_every_source_file_names_the_licence():
     assert len(files) > 50
     unlicensed = [f for f in files if "GPL-2.0-or-later: see LICENSE" not in open(f).read()]
     assert not unlicensed, unlicensed
+
+
+def test_the_repository_stands_alone():
+    """No file refers a reader to notes outside the repository: derivations are in docs/."""
+    from conftest import REPO
+    tracked = subprocess.run(["git", "ls-files"], cwd=REPO, capture_output=True, text=True)
+    if tracked.returncode != 0:
+        pytest.skip("not a git checkout")
+    outside = []
+    for name in tracked.stdout.split():
+        path = os.path.join(REPO, name)
+        if name.endswith((".png", ".dump")) or not os.path.isfile(path):
+            continue
+        text = open(path, errors="replace").read()
+        if "method-notes" in text or "../shared" in text:
+            outside.append(name)
+    assert not outside, outside

@@ -1,5 +1,5 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
-"""Operator checks of pair_style sph/viscous/double-sum (method-notes section 5): run 0 on a
+"""Operator checks of pair_style sph/viscous/double-sum (docs/theory.md section 5): run 0 on a
 lattice with an analytic velocity field, no time integration."""
 
 import numpy as np

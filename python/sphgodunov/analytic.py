@@ -1,12 +1,12 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
-"""Analytic solutions the examples and tests compare with (Cha & Wood; method-notes)."""
+"""Analytic solutions the examples and tests compare with (Cha & Wood; docs/theory.md section 1)."""
 
 import numpy as np
 from scipy.special import erfc
 
 
 def couette_velocity(y, t, nu, v0=0.1, L=1.0, nterms=200):
-    """Plane Couette start-up, eq. (26) as corrected in method-notes section 1:
+    """Plane Couette start-up, eq. (26) as corrected in docs/theory.md section 1:
     v_x = v0 y/L + sum_n (-1)^n (2 v0/(n pi)) exp(-(n pi/L)^2 nu t) sin(n pi y/L).
     Outside 0 <= y <= L it is the extrapolation the boundary blocks follow."""
     y = np.asarray(y, dtype=float)

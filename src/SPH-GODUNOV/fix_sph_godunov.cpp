@@ -615,7 +615,7 @@ void FixSPHGodunov::stop_on_smoothing_length(int i, double h_needed, int neighbo
 /* ----------------------------------------------------------------------
    one pass for the gradients that were asked for, all with W(x_i - x_j, h_i):
    G_i^{ab} = sum_j (m_j/rho_j) (v_j^a - v_i^a) dW/dx_i^b   eq. (15), eq. (16) without - v_i
-   grad rho_i = sum_j m_j grad_i W                         method-notes section 2
+   grad rho_i = sum_j m_j grad_i W                         docs/theory.md section 2
    grad p_i = sum_j (m_j/rho_j) (p_j - p_i) grad_i W
 ------------------------------------------------------------------------- */
 

@@ -1,4 +1,4 @@
-// SPH-GODUNOV: pair_style godunov/sph (Cha & Wood eqs. 6-8; method-notes section 2).
+// SPH-GODUNOV: pair_style godunov/sph (Cha & Wood eqs. 6-8; docs/theory.md section 2).
 // Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 
 #include "pair_godunov_sph.h"

@@ -1,4 +1,4 @@
-// SPH-GODUNOV: pair_style sph/viscous/double-sum (Cha & Wood, Sec. 3; method-notes section 3).
+// SPH-GODUNOV: pair_style sph/viscous/double-sum (Cha & Wood, Sec. 3; docs/theory.md section 3).
 // Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 
 #include "pair_sph_viscous_double_sum.h"
@@ -243,9 +243,9 @@ void PairSPHViscousDoubleSum::compute(int eflag, int vflag)
 /* ----------------------------------------------------------------------
    a_i = sum_j m_j [ eta_i V2_ij(h_i) sigma_i . grad_i W(sqrt2 h_i)
                    + eta_j V2_ij(h_j) sigma_j . grad_i W(sqrt2 h_j) ]        eqs. (17)-(18)
-   with the sign of the convention of eq. (6) (method-notes section 3), and
+   with the sign of the convention of eq. (6) (docs/theory.md section 3), and
    de_i/dt = the same sum with v*_ij . sigma, v*_ij = (v_i + v_j)/2; the
-   integrator subtracts xdot*_i . a_i to obtain du/dt (method-notes section 3).
+   integrator subtracts xdot*_i . a_i to obtain du/dt (docs/theory.md section 3).
    The bracket P_ij is antisymmetric, so a half list visits each pair once:
    a_i += m_j P_ij, a_j -= m_i P_ij.
 ------------------------------------------------------------------------- */

@@ -1,7 +1,7 @@
 /* -*- c++ -*- -------------------------------------------------------------
    SPH-GODUNOV: pair_style sph/viscous/double-sum, the physical shear
    viscosity of Cha & Wood by the double summation, eqs. (10), (15)-(18),
-   with the energy-conserving heating of method-notes section 3.
+   with the energy-conserving heating of docs/theory.md section 3.
    Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 

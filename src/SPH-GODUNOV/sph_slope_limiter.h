@@ -1,6 +1,6 @@
 /* -*- c++ -*- -------------------------------------------------------------
-   SPH-GODUNOV: slope limiters of the second-order Riemann states (method-notes
-   section 2, "Riemann states"). Dependency-free.
+   SPH-GODUNOV: slope limiters of the second-order Riemann states
+   (docs/theory.md section 2, "Second-order Riemann states"). Dependency-free.
 
    A pair's slope along e_ij is limited against the pair difference D = q_i - q_j
    over the separation Delta; delta = slope * Delta.

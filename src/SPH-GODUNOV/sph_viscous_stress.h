@@ -11,7 +11,7 @@
 namespace SPHGodunov {
 
 /// Trace factor of eq. (10): 2/3 for a 3D fluid (the paper, also for its plane 2D flows),
-/// 2/d for a truly d-dimensional fluid (method-notes section 1).
+/// 2/d for a truly d-dimensional fluid (docs/theory.md section 1).
 inline double trace_factor(bool fluid_is_3d, int dim)
 {
   return fluid_is_3d ? 2.0 / 3.0 : 2.0 / dim;

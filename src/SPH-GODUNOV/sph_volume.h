@@ -1,6 +1,6 @@
 /* -*- c++ -*- -------------------------------------------------------------
    SPH-GODUNOV: V^2_ij(h), the integral of the squared specific volume along
-   the pair axis (Inutsuka 2002, eqs. 61-64; method-notes section 2).
+   the pair axis (Inutsuka 2002, eqs. 61-64; docs/theory.md section 2).
    Dependency free.
    Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
