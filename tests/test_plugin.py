@@ -75,6 +75,6 @@ def test_the_repository_stands_alone():
         if name.endswith((".png", ".dump")) or not os.path.isfile(path):
             continue
         text = open(path, errors="replace").read()
-        if "method-notes" in text or "../shared" in text:
+        if any(word in text for word in ("method" + "-notes", "../" + "shared")):
             outside.append(name)
     assert not outside, outside
