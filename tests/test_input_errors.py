@@ -2,9 +2,14 @@
 """Bad input stops with a LAMMPS error that names the command and the value, never a crash:
 one table of (set-up, input, expected message), to grow with every new case."""
 
+import os
+
 import pytest
 
-from conftest import expect_error, lattice_commands
+from conftest import REPO, expect_error, lattice_commands
+
+PAPER = os.path.join(REPO, "potentials", "paper.lj.sph")
+FLUIDS_SI = os.path.join(REPO, "potentials", "fluids.si.sph")
 
 # 20 random atoms in a 2d box, no SPH styles yet
 RANDOM_ATOMS = """
@@ -78,6 +83,17 @@ ERRORS = [
      "it must be >= 0"),
     ("box", VISCOUS + "run 0", "Pair style sph/viscous/double-sum requires fix sph/godunov"),
     ("two types", "pair_style sph/viscous/double-sum\npair_coeff 1 2 0.1", "I and J must name the same types, not 1 2"),
+    # ---- materials files (potentials/) -------------------------------------------------
+    ("hub", f"pair_style sph/viscous/double-sum\npair_coeff * * {FLUIDS_SI} water",
+     "requires si units but lj units are in use"),
+    ("hub", f"pair_style sph/viscous/double-sum\npair_coeff * * {PAPER} honey",
+     f"material honey is not in {PAPER}"),
+    ("hub", f"pair_style sph/viscous/double-sum\npair_coeff 1 1 {PAPER} couette",
+     f"with the materials file {PAPER} takes * *, not 1 1"),
+    ("hub", "pair_style sph/viscous/double-sum\npair_coeff * * missing.lj.sph couette",
+     "cannot open materials file missing.lj.sph"),
+    ("hub", f"pair_style godunov/sph isothermal 1.0\npair_coeff * * {PAPER} couette\n"
+            "pair_style godunov/sph isothermal -2", "isothermal sound speed must be > 0, not -2"),
     # ---- pair_style godunov/sph and sph/standard -------------------------------------
     ("hub", "pair_style godunov/sph order 3", "order must be 1 or 2, not 3"),
     ("hub", "pair_style godunov/sph volume quartic", "volume must be linear, cubic or point, not quartic"),

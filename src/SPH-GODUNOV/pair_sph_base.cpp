@@ -11,7 +11,14 @@
 #include "memory.h"
 #include "neighbor.h"
 
+#include <cstring>
+#include <map>
+
 using namespace LAMMPS_NS;
+
+// the columns of a materials file after the name (potentials/README.md)
+static const char *const MATERIAL_COLUMNS[] = {"gamma", "c_s", "nu"};
+static constexpr int NCOLUMNS = 3;
 
 PairSPHBase::PairSPHBase(LAMMPS *lmp, const char *style, const char *parameter) :
     Pair(lmp), style_(style), parameter_(parameter), hub_(nullptr), type_parameter_(nullptr)
@@ -48,6 +55,10 @@ void PairSPHBase::allocate()
 
 void PairSPHBase::coeff(int narg, char **arg)
 {
+  if (narg == 3 + atom->ntypes && !utils::is_double(arg[2])) {
+    coeff_from_file(arg);
+    return;
+  }
   const int expected = parameter_expected() ? 3 : 2;
   if (narg != expected)
     error->all(FLERR, "Pair coeff for {} takes {}, got {} arguments", style_,
@@ -60,7 +71,7 @@ void PairSPHBase::coeff(int narg, char **arg)
   if (ilo != jlo || ihi != jhi)
     error->all(FLERR, "Pair coeff for {}: {} belongs to an atom type, so I and J must name the "
                       "same types, not {} {}", style_, parameter_, arg[0], arg[1]);
-  double value = 1.0;
+  double value = default_parameter();
   if (expected == 3) {
     value = utils::numeric(FLERR, arg[2], false, lmp);
     check_parameter(value, arg[2]);
@@ -69,6 +80,69 @@ void PairSPHBase::coeff(int narg, char **arg)
     type_parameter_[i] = value;
     for (int j = i; j <= ihi; j++) setflag[i][j] = 1;
   }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff * * FILE name_1 ... name_N: atom type k is the material name_k
+   of the materials file (NULL: a type this style leaves to other styles of
+   a hybrid); the style takes its parameter from its column of the file
+------------------------------------------------------------------------- */
+
+void PairSPHBase::coeff_from_file(char **arg)
+{
+  const std::string file = arg[2];
+  if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
+    error->all(FLERR, "Pair coeff for {} with the materials file {} takes * *, not {} {}", style_,
+               file, arg[0], arg[1]);
+  const char *column = material_column();
+  int index = 0;
+  while (strcmp(MATERIAL_COLUMNS[index], column) != 0) ++index;
+
+  // rank 0 reads the file (its first line's UNITS must be the run's), every rank parses it
+  std::string text;
+  if (comm->me == 0) {
+    FILE *fp = utils::open_potential(file, lmp, nullptr);
+    if (!fp) error->one(FLERR, "Pair coeff for {}: cannot open materials file {}", style_, file);
+    char line[1024];
+    while (fgets(line, sizeof(line), fp)) text += line;
+    fclose(fp);
+  }
+  int length = text.size();
+  MPI_Bcast(&length, 1, MPI_INT, 0, world);
+  text.resize(length);
+  MPI_Bcast(&text[0], length, MPI_CHAR, 0, world);
+
+  std::map<std::string, std::string> values;    // material -> this style's column
+  std::size_t start = 0;
+  for (int line_number = 1; start < text.size(); ++line_number) {
+    const std::size_t end = text.find('\n', start);
+    const auto words = utils::split_words(utils::trim_comment(text.substr(start, end - start)));
+    start = end == std::string::npos ? text.size() : end + 1;
+    if (words.empty()) continue;
+    if (words.size() != NCOLUMNS + 1)
+      error->all(FLERR, "Materials file {} line {}: {} words, where name gamma c_s nu are 4",
+                 file, line_number, words.size());
+    values[words[0]] = words[index + 1];
+  }
+
+  if (!allocated) allocate();
+  const int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++) {
+    const std::string name = arg[2 + i];
+    if (name == "NULL") continue;
+    const auto found = values.find(name);
+    if (found == values.end())
+      error->all(FLERR, "Pair coeff for {}: material {} is not in {}", style_, name, file);
+    if (found->second == "-")
+      error->all(FLERR, "Pair coeff for {}: {} gives material {} no {}", style_, file, name,
+                 column);
+    const double value = utils::numeric(FLERR, found->second, false, lmp);
+    check_parameter(value, found->second.c_str());
+    type_parameter_[i] = value;
+  }
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++)
+      setflag[i][j] = strcmp(arg[2 + i], "NULL") != 0 && strcmp(arg[2 + j], "NULL") != 0;
 }
 
 void PairSPHBase::init_style()

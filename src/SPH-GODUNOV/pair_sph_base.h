@@ -1,7 +1,9 @@
 /* -*- c++ -*- -------------------------------------------------------------
    SPH-GODUNOV: what every pair style of the package shares (not a style
    itself): the hub, the half neighbour list with the hub's cutoff, and one
-   parameter per atom type set by pair_coeff I I value and kept in restarts.
+   parameter per atom type set by pair_coeff I I value, or by
+   pair_coeff * * FILE name ... from a materials file (potentials/), and
+   kept in restarts.
    Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
@@ -77,10 +79,16 @@ class PairSPHBase : public Pair, public FixSPHGodunov::Client {
   }
 
   void allocate();
-  /// false when pair_coeff takes no value (the parameter then is 1)
+  /// false when pair_coeff takes no value (the parameter then is default_parameter())
   virtual bool parameter_expected() const { return true; }
+  virtual double default_parameter() const { return 1.0; }
   /// stops with an error naming the value when it is out of range
   virtual void check_parameter(double value, const char *text) = 0;
+  /// the column of a materials file this style takes its parameter from: gamma, c_s or nu
+  virtual const char *material_column() const = 0;
+
+ private:
+  void coeff_from_file(char **arg);
 };
 
 }    // namespace LAMMPS_NS

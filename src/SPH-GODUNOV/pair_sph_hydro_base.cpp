@@ -21,12 +21,19 @@ bool PairSPHHydroBase::parse_common_keyword(const std::string &key, const std::s
   isothermal_cs_ = utils::numeric(FLERR, value, false, lmp);
   if (isothermal_cs_ <= 0.0)
     error->all(FLERR, "Pair style {}: isothermal sound speed must be > 0, not {}", style_, value);
+  // a pair_style command of the same style keeps the coefficients: the new sound speed is
+  // every type's (a materials file given afterwards sets it per type)
+  if (allocated)
+    for (int i = 1; i <= atom->ntypes; i++) type_parameter_[i] = isothermal_cs_;
   return true;
 }
 
 void PairSPHHydroBase::check_parameter(double value, const char *text)
 {
-  if (value <= 1.0) error->all(FLERR, "Pair coeff for {}: gamma must be > 1, not {}", style_, text);
+  if (isothermal_cs_ > 0.0 && value <= 0.0)
+    error->all(FLERR, "Pair coeff for {}: isothermal sound speed must be > 0, not {}", style_, text);
+  if (isothermal_cs_ == 0.0 && value <= 1.0)
+    error->all(FLERR, "Pair coeff for {}: gamma must be > 1, not {}", style_, text);
 }
 
 void PairSPHHydroBase::add_requests(FixSPHGodunov &hub)
@@ -41,14 +48,15 @@ void PairSPHHydroBase::add_requests(FixSPHGodunov &hub)
 void PairSPHHydroBase::pressure_and_sound_speed(int n, const double *rho, const double *u,
                                                 double *p, double *c)
 {
+  const int *type = atom->type;
   if (isothermal_cs_ > 0.0) {
     for (int i = 0; i < n; i++) {
-      p[i] = SPHGodunov::IsothermalGas::pressure(rho[i], isothermal_cs_);
-      c[i] = isothermal_cs_;
+      const double cs = type_parameter_[type[i]];    // the sound speed of the atom's type
+      p[i] = SPHGodunov::IsothermalGas::pressure(rho[i], cs);
+      c[i] = cs;
     }
     return;
   }
-  const int *type = atom->type;
   for (int i = 0; i < n; i++) {
     const double g = type_parameter_[type[i]];
     p[i] = std::max(0.0, SPHGodunov::IdealGas::pressure(rho[i], u[i], g));

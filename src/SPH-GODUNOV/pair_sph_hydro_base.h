@@ -25,8 +25,12 @@ class PairSPHHydroBase : public PairSPHBase, public FixSPHGodunov::PressureSourc
  protected:
   double isothermal_cs_;    // > 0: isothermal gas with this sound speed, no energy equation
 
+  /// the per-type parameter: gamma of an ideal gas, or the isothermal sound speed, which
+  /// `pair_coeff * *` sets to the value of the isothermal keyword for every type
   bool parameter_expected() const override { return isothermal_cs_ == 0.0; }
+  double default_parameter() const override { return isothermal_cs_ > 0.0 ? isothermal_cs_ : 1.0; }
   void check_parameter(double value, const char *text) override;
+  const char *material_column() const override { return isothermal_cs_ > 0.0 ? "c_s" : "gamma"; }
   /// parses `isothermal cs`; returns false for keys it does not know
   bool parse_common_keyword(const std::string &key, const std::string &value);
   const double *gamma() const { return type_parameter_; }

@@ -53,6 +53,7 @@ class PairSPHViscousDoubleSum : public PairSPHBase {
   CommStage comm_stage_;
 
   void check_parameter(double value, const char *text) override;
+  const char *material_column() const override { return "nu"; }
   void grow_arrays();
   void update_viscosities();
   template <class Kernel> void smooth_dynamic_viscosity(const Kernel &);
