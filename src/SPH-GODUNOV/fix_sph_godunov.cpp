@@ -51,7 +51,8 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     pressure_source_(nullptr), planner_(nullptr), nmax_(0), nmax_velocity_gradient_(0),
     nmax_density_gradient_(0), nmax_pressure_gradient_(0), nmax_hydro_(0),
     comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), viscous_scale_local_(0.0),
-    signal_scale_local_(0.0), last_iterations_(0), mean_iterations_(0.0), centring_dt_(0.0)
+    signal_scale_local_(0.0), last_iterations_(0), last_passes_(0), last_iterated_(0),
+    centring_dt_(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sph_godunov);
   if (igroup != 0) error->all(FLERR, "Fix sph/godunov must use group all, not {}", arg[1]);
@@ -573,9 +574,8 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
     passes += iter;
     ++iterated;
   }
-  bigint local[2] = {passes, iterated}, global[2];
-  MPI_Allreduce(local, global, 2, MPI_LMP_BIGINT, MPI_SUM, world);
-  mean_iterations_ = global[1] ? static_cast<double>(global[0]) / global[1] : 0.0;
+  last_passes_ = passes;
+  last_iterated_ = iterated;
 }
 
 /* ----------------------------------------------------------------------
@@ -764,7 +764,11 @@ double FixSPHGodunov::compute_vector(int n)
     MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, world);
     return total;
   }
-  if (n == 2) return mean_iterations_;
+  if (n == 2) {    // reduced only when asked for, not every step
+    bigint local[2] = {last_passes_, last_iterated_}, global[2];
+    MPI_Allreduce(local, global, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+    return global[1] ? static_cast<double>(global[0]) / global[1] : 0.0;
+  }
   int most = 0;
   MPI_Allreduce(&last_iterations_, &most, 1, MPI_INT, MPI_MAX, world);
   return most;

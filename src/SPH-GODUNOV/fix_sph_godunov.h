@@ -168,7 +168,7 @@ class FixSPHGodunov : public Fix {
 
   double viscous_scale_local_, signal_scale_local_;
   int last_iterations_;          // most smoothing-length passes of an atom in the last step
-  double mean_iterations_;       // passes per atom in the last step
+  bigint last_passes_, last_iterated_;    // passes and atoms iterated in the last step (local)
   double centring_dt_;           // 0 until the integrator plans or takes a step
   // per-atom neighbour buffers of the kernel sums (squared distances, masses, kernel values)
   std::vector<double> work_rsq_, work_mass_, work_kernel_;
