@@ -29,8 +29,44 @@ def separations(x):
     return d
 
 
+def dynamic_viscosity(r2, m, rho, h, nu, *, smoothed=False, harmonic=False, mutual=np.sqrt(2.0)):
+    """The eta each pair uses for i and for j, shape (N, N) each: rho nu, eq. (34), or the
+    pairwise harmonic mean 2 eta_i eta_j / (eta_i + eta_j) of rho nu for both."""
+    if smoothed:
+        hij = 0.5 * (h[:, None] + h[None, :])
+        r2s = r2.copy()
+        np.fill_diagonal(r2s, 0.0)
+        w, _ = gaussian(r2s, mutual * hij)
+        eta = np.sum(m[None, :] * nu[None, :] * w, axis=1)
+    else:
+        eta = rho * nu
+    eta_i, eta_j = eta[:, None] + 0 * eta[None, :], eta[None, :] + 0 * eta[:, None]
+    if harmonic:
+        total = eta_i + eta_j
+        mean = np.where(total > 0, 2 * eta_i * eta_j / np.where(total > 0, total, 1.0), 0.0)
+        eta_i, eta_j = mean, mean
+    return eta_i, eta_j
+
+
+def single_sum_operator(x, v, m, rho, h, nu, *, smoothed=False, harmonic=False,
+                        mutual=np.sqrt(2.0)):
+    """Acceleration and de/dt of the single sum (docs/theory.md section 3):
+    a_i = sum_j m_j (eta_i + eta_j)/(rho_i rho_j) (F_ij(h_i) + F_ij(h_j))/2 (v_i - v_j)."""
+    d = separations(x)
+    r2 = np.sum(d * d, axis=-1)
+    np.fill_diagonal(r2, np.inf)
+    eta_i, eta_j = dynamic_viscosity(r2, m, rho, h, nu, smoothed=smoothed, harmonic=harmonic,
+                                     mutual=mutual)
+    _, Fi = gaussian(r2, mutual * h[:, None])
+    _, Fj = gaussian(r2, mutual * h[None, :])
+    coefficient = m[None, :] * (eta_i + eta_j) / (rho[:, None] * rho[None, :]) * 0.5 * (Fi + Fj)
+    term = coefficient[..., None] * (v[:, None, :] - v[None, :, :])
+    vstar = 0.5 * (v[:, None, :] + v[None, :, :])
+    return term.sum(axis=1), np.sum(vstar * term, axis=(1, 2))
+
+
 def viscous_operator(x, v, m, rho, h, nu, *, symmetric=True, volume="linear",
-                     smoothed=False, mutual=np.sqrt(2.0), trace=2.0 / 3.0):
+                     smoothed=False, harmonic=False, mutual=np.sqrt(2.0), trace=2.0 / 3.0):
     """Acceleration (eqs. 15-18) and total-energy rate de/dt (docs/theory.md section 3)."""
     d = separations(x)
     r2 = np.sum(d * d, axis=-1)
@@ -43,15 +79,8 @@ def viscous_operator(x, v, m, rho, h, nu, *, symmetric=True, volume="linear",
     for a in range(2):
         sigma[:, a, a] -= trace * div
 
-    if smoothed:
-        hij = 0.5 * (h[:, None] + h[None, :])
-        r2s = r2.copy()
-        np.fill_diagonal(r2s, 0.0)
-        w, _ = gaussian(r2s, mutual * hij)
-        eta = np.sum(m[None, :] * nu[None, :] * w, axis=1)
-    else:
-        eta = rho * nu
-
+    eta_i, eta_j = dynamic_viscosity(r2, m, rho, h, nu, smoothed=smoothed, harmonic=harmonic,
+                                     mutual=mutual)
     _, Fi = gaussian(r2, mutual * h[:, None])
     _, Fj = gaussian(r2, mutual * h[None, :])
     Vi, Vj = 1.0 / rho[:, None], 1.0 / rho[None, :]
@@ -63,8 +92,8 @@ def viscous_operator(x, v, m, rho, h, nu, *, symmetric=True, volume="linear",
         V2i, V2j = D ** 2 + C ** 2 * h[:, None] ** 2 / 4, D ** 2 + C ** 2 * h[None, :] ** 2 / 4
     sig_d_i = np.einsum("iab,ijb->ija", sigma, d)
     sig_d_j = np.einsum("jab,ijb->ija", sigma, d)
-    term = ((m[None, :] * eta[:, None] * V2i * Fi)[..., None] * sig_d_i
-            + (m[None, :] * eta[None, :] * V2j * Fj)[..., None] * sig_d_j)
+    term = ((m[None, :] * eta_i * V2i * Fi)[..., None] * sig_d_i
+            + (m[None, :] * eta_j * V2j * Fj)[..., None] * sig_d_j)
     accel = term.sum(axis=1)
     vstar = 0.5 * (v[:, None, :] + v[None, :, :])
     dedt = np.sum(vstar * term, axis=(1, 2))

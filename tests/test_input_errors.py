@@ -72,7 +72,7 @@ ERRORS = [
     ("hub", "pair_style sph/viscous/double-sum gradient both", "gradient must be symmetric or nonsymmetric, not both"),
     ("hub", "pair_style sph/viscous/double-sum colour red", "Unknown pair style sph/viscous/double-sum keyword: colour"),
     ("hub", "pair_style sph/viscous/double-sum volume cubic", "volume must be linear or point, not cubic"),
-    ("hub", "pair_style sph/viscous/double-sum viscosity harmonic", "viscosity must be local or smoothed, not harmonic"),
+    ("hub", "pair_style sph/viscous/double-sum viscosity mean", "viscosity must be local, smoothed or harmonic, not mean"),
     ("hub", "pair_style sph/viscous/double-sum trace 2d", "trace must be 3d or dim, not 2d"),
     ("hub", "pair_style sph/viscous/double-sum nu 0.3", "nu takes an atom-style variable v_name, not 0.3"),
     ("hub", "pair_style sph/viscous/double-sum nu v_missing\npair_coeff * * 0.1\nrun 0",
@@ -82,6 +82,13 @@ ERRORS = [
     ("hub", "variable nuv atom 0.1-x\npair_style sph/viscous/double-sum nu v_nuv\npair_coeff * * 0.1\nrun 0",
      "it must be >= 0"),
     ("box", VISCOUS + "run 0", "Pair style sph/viscous/double-sum requires fix sph/godunov"),
+    # ---- pair_style sph/viscous/single-sum: the same viscosity model ----------------
+    ("hub", "pair_style sph/viscous/single-sum\npair_coeff * * -0.1", "Pair coeff for sph/viscous/single-sum: kinematic viscosity must be >= 0, not -0.1"),
+    ("hub", "pair_style sph/viscous/single-sum volume linear", "Unknown pair style sph/viscous/single-sum keyword: volume"),
+    ("hub", "pair_style sph/viscous/single-sum viscosity", "Illegal pair_style sph/viscous/single-sum viscosity"),
+    ("hub", "pair_style sph/viscous/single-sum viscosity mean", "Pair style sph/viscous/single-sum viscosity must be local, smoothed or harmonic, not mean"),
+    ("hub", "pair_style sph/viscous/single-sum nu 0.3", "Pair style sph/viscous/single-sum nu takes an atom-style variable v_name, not 0.3"),
+    ("box", "pair_style sph/viscous/single-sum\npair_coeff * * 0.1\nrun 0", "Pair style sph/viscous/single-sum requires fix sph/godunov"),
     ("two types", "pair_style sph/viscous/double-sum\npair_coeff 1 2 0.1", "I and J must name the same types, not 1 2"),
     # ---- materials files (potentials/) -------------------------------------------------
     ("hub", f"pair_style sph/viscous/double-sum\npair_coeff * * {FLUIDS_SI} water",

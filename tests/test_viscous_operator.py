@@ -1,6 +1,7 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
-"""Operator checks of pair_style sph/viscous/double-sum (docs/theory.md section 5): run 0 on a
-lattice with an analytic velocity field, no time integration."""
+"""Operator checks of pair_styles sph/viscous/double-sum and sph/viscous/single-sum
+(docs/theory.md section 5): run 0 on a lattice with an analytic velocity field, no time
+integration."""
 
 import numpy as np
 import pytest
@@ -9,11 +10,12 @@ import reference
 from conftest import energy_rate, per_atom, periodic_lattice
 
 
-def sine_shear(lmp, n, *, nu=0.1, amplitude=0.1, translation=0.0, pair_options="", **lattice):
+def sine_shear(lmp, n, *, nu=0.1, amplitude=0.1, translation=0.0, pair_options="",
+               style="double-sum", **lattice):
     """v_x = A sin(2 pi y) + U, v_y = U on a periodic n x n lattice; returns y, a, du/dt, de/dt."""
     dx = periodic_lattice(lmp, n, **lattice)
     lmp.commands_string(f"""
-        pair_style sph/viscous/double-sum {pair_options}
+        pair_style sph/viscous/{style} {pair_options}
         pair_coeff * * {nu}
         variable vx atom {amplitude}*sin(2*PI*y)+{translation}
         velocity all set v_vx {translation} 0 units box
@@ -186,7 +188,7 @@ def test_linear_shear_heating_is_nu_s_squared(lmp, translation):
 
 # ---- the C++ loops against the independent numpy implementation, disordered particles ----
 
-def disordered_cloud(lmp, pair_options):
+def disordered_cloud(lmp, pair_options, style="double-sum"):
     n = 12
     dx = 1.0 / n
     lmp.commands_string(f"""
@@ -207,7 +209,7 @@ def disordered_cloud(lmp, pair_options):
         fix sph all sph/godunov cutoff {3 * np.sqrt(2) * 1.2 * 1.6 * dx} eta 1.2 htol 1e-10
         velocity all create 1.0 5551 loop geom
         variable nuv atom 0.05+0.1*x*x
-        pair_style sph/viscous/double-sum {pair_options}
+        pair_style sph/viscous/{style} {pair_options}
         pair_coeff 1 1 0.1
         pair_coeff 2 2 0.3
         run 0
@@ -220,8 +222,8 @@ def disordered_cloud(lmp, pair_options):
 
 
 @pytest.mark.parametrize("pair_options", [
-    "", "gradient nonsymmetric", "volume point", "viscosity smoothed", "nu v_nuv",
-    "gradient nonsymmetric volume point viscosity smoothed nu v_nuv"])
+    "", "gradient nonsymmetric", "volume point", "viscosity smoothed", "viscosity harmonic",
+    "nu v_nuv", "gradient nonsymmetric volume point viscosity smoothed nu v_nuv"])
 def test_matches_independent_implementation(lmp, pair_options):
     c = disordered_cloud(lmp, pair_options)
     # density pass: rho_i = sum_j m_j W(h_i) (measured 8.9e-16) and h_i = 1.2 (m_i/rho_i)^(1/2)
@@ -232,7 +234,7 @@ def test_matches_independent_implementation(lmp, pair_options):
         c["x"], c["v"], c["m"], c["rho"], c["h"], c["nu"],
         symmetric="nonsymmetric" not in pair_options,
         volume="point" if "point" in pair_options else "linear",
-        smoothed="smoothed" in pair_options)
+        smoothed="smoothed" in pair_options, harmonic="harmonic" in pair_options)
     # measured at most 9.6e-16 (acceleration) and 9.2e-16 (de/dt) relative to the maxima
     assert np.abs(c["accel"] - accel).max() / np.abs(accel).max() < 1e-13
     assert np.abs(c["dedt"] - dedt).max() / np.abs(dedt).max() < 1e-13
@@ -242,8 +244,52 @@ def test_options_change_the_result(lmp):
     """Each keyword reaches the loops: on the disordered cloud every option moves the result."""
     from lammps import lammps
     base = disordered_cloud(lmp, "")["accel"]
-    for option in ("gradient nonsymmetric", "volume point", "viscosity smoothed", "nu v_nuv"):
+    for option in ("gradient nonsymmetric", "volume point", "viscosity smoothed",
+                   "viscosity harmonic", "nu v_nuv"):
         instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
         other = disordered_cloud(instance, option)["accel"]
         instance.close()
         assert np.abs(other - base).max() / np.abs(base).max() > 1e-3, option
+
+
+# ---- sph/viscous/single-sum --------------------------------------------------------------
+
+@pytest.mark.parametrize("pair_options", ["", "viscosity smoothed", "viscosity harmonic",
+                                          "nu v_nuv", "viscosity harmonic nu v_nuv"])
+def test_single_sum_matches_independent_implementation(lmp, pair_options):
+    c = disordered_cloud(lmp, pair_options, style="single-sum")
+    accel, dedt = reference.single_sum_operator(
+        c["x"], c["v"], c["m"], c["rho"], c["h"], c["nu"], smoothed="smoothed" in pair_options,
+        harmonic="harmonic" in pair_options)
+    # measured at most 9.0e-16 (acceleration) and 3.4e-16 (de/dt) relative to the maxima
+    assert np.abs(c["accel"] - accel).max() / np.abs(accel).max() < 1e-13
+    assert np.abs(c["dedt"] - dedt).max() / np.abs(dedt).max() < 1e-13
+
+
+# Given a sine shear, the single sum gives nu d2v/dy2 too, with a second-order error (ratio
+# 3.61 for a doubling), and heats by nu (dv_x/dy)^2. Measured relative rms errors: acceleration
+# 1.723e-2 at 24^2, 4.769e-3 at 48^2 (the double sum: 5.237e-2, 1.560e-2); heating 6.669e-2,
+# 1.758e-2 (double sum 9.332e-2, 2.647e-2); energy closure 3.6e-17. Thresholds 1% above.
+@pytest.mark.parametrize("n, accel_threshold, heat_threshold", [(24, 1.741e-2, 6.74e-2),
+                                                                (48, 4.82e-3, 1.776e-2)])
+def test_single_sum_sine_shear(lmp, n, accel_threshold, heat_threshold):
+    nu, amplitude, k = 0.1, 0.1, 2 * np.pi
+    y, accel, dudt, mass_dedt = sine_shear(lmp, n, nu=nu, amplitude=amplitude, style="single-sum")
+    exact = -nu * k * k * amplitude * np.sin(k * y)
+    assert relative_rms(accel[:, 0], exact) < accel_threshold
+    assert relative_rms(dudt, nu * (amplitude * k * np.cos(k * y)) ** 2) < heat_threshold
+    assert np.abs(accel[:, 1]).max() == 0.0                    # v_y = 0 everywhere: exactly 0
+    assert abs(mass_dedt.sum()) / np.abs(mass_dedt).sum() < 1e-14
+
+
+def test_single_sum_is_galilean_invariant():
+    from lammps import lammps
+    results = []
+    for translation in (0.0, 0.7):
+        instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+        results.append(sine_shear(instance, 24, translation=translation, style="single-sum"))
+        instance.close()
+    (_, a0, h0, _), (_, a1, h1, _) = results
+    # measured: acceleration 1.3e-14, heating 1.9e-14 relative to their maxima
+    assert np.abs(a1 - a0).max() / np.abs(a0).max() < 1e-12
+    assert np.abs(h1 - h0).max() / np.abs(h0).max() < 1e-12

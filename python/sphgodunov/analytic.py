@@ -2,7 +2,7 @@
 """Analytic solutions the examples and tests compare with (Cha & Wood; docs/theory.md section 1)."""
 
 import numpy as np
-from scipy.special import erfc
+from scipy.special import erf, erfc
 
 
 def couette_velocity(y, t, nu, v0=0.1, L=1.0, nterms=200):
@@ -14,6 +14,49 @@ def couette_velocity(y, t, nu, v0=0.1, L=1.0, nterms=200):
     series = ((-1.0) ** n * 2.0 * v0 / (n * np.pi) * np.exp(-((n * np.pi / L) ** 2) * nu * t)
               * np.sin(n * np.pi * y[None, :].reshape(1, -1) / L))
     return (v0 * y.reshape(-1) / L + series.sum(axis=0)).reshape(y.shape)
+
+
+def counter_moving_velocity(y, t, nu, v0=0.1, L=1.0, nterms=200):
+    """Counter-moving plates (Sec. 4.3), eq. (33): bottom plate at -v0, top at +v0, fluid at rest
+    at t = 0: v_x = v0 (2y/L - 1) + sum_n (1 + (-1)^n) (2 v0/(n pi)) exp(-(n pi/L)^2 nu t)
+    sin(n pi y/L); only even n contribute."""
+    y = np.asarray(y, dtype=float)
+    n = np.arange(2, nterms + 1, 2)[:, None]
+    series = (4.0 * v0 / (n * np.pi) * np.exp(-((n * np.pi / L) ** 2) * nu * t)
+              * np.sin(n * np.pi * y.reshape(1, -1) / L))
+    return (v0 * (2.0 * y.reshape(-1) / L - 1.0) + series.sum(axis=0)).reshape(y.shape)
+
+
+def counter_moving_startup(y, t0, nu, v0=0.1, L=1.0):
+    """The start-up profile of eq. (33) at a small t0: eq. (29) at each plate,
+    v_x = v0 [erfc((L - y)/(2 sqrt(nu t0))) - erfc(y/(2 sqrt(nu t0)))]."""
+    y = np.asarray(y, dtype=float)
+    width = 2.0 * np.sqrt(nu * t0)
+    return v0 * (erfc((L - y) / width) - erfc(y / width))
+
+
+def layer_factor(rho, nu):
+    """K = sqrt(rho eta_nu) = rho sqrt(nu) of eqs. (37)-(38), eta_nu = rho nu."""
+    return rho * np.sqrt(nu)
+
+
+def two_layer_velocity(y, t, nu_upper, nu_lower, v0=0.1, rho_upper=1.0, rho_lower=1.0):
+    """Two layers in an infinite medium (Secs. 4.4-4.5), eqs. (37)-(38): the upper layer y > 0
+    starts at v0, the lower at rest; at t > 0
+    upper: v_x = v0 K_U/(K_U + K_L) [1 + (K_L/K_U) erf(y/(2 sqrt(nu_U t)))],
+    lower: v_x = v0 K_U/(K_U + K_L) erfc(|y|/(2 sqrt(nu_L t))),
+    K = sqrt(rho eta_nu). The interface moves at v0 K_U/(K_U + K_L) for all t > 0."""
+    y = np.asarray(y, dtype=float)
+    k_upper, k_lower = layer_factor(rho_upper, nu_upper), layer_factor(rho_lower, nu_lower)
+    interface = v0 * k_upper / (k_upper + k_lower)
+    upper = interface * (1.0 + k_lower / k_upper * erf(y / (2.0 * np.sqrt(nu_upper * t))))
+    lower = interface * erfc(np.abs(y) / (2.0 * np.sqrt(nu_lower * t)))
+    return np.where(y > 0.0, upper, lower)
+
+
+def two_layer_time(nu_upper, nu_lower, half_width=0.5):
+    """t_nu = 0.5^2 / max(nu_U, nu_L), eq. (39)."""
+    return half_width * half_width / max(nu_upper, nu_lower)
 
 
 def couette_startup(y, t0, nu, v0=0.1, L=1.0):

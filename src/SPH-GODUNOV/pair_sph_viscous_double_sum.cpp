@@ -12,16 +12,12 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
-#include "input.h"
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "variable.h"
 
 #include <Eigen/Core>
 #include <cmath>
-#include <cstring>
-#include <limits>
 
 using namespace LAMMPS_NS;
 using SPHGodunov::VolumeInterpolation;
@@ -32,19 +28,13 @@ static constexpr int STRESS_COMPONENTS = 9;
 /* ---------------------------------------------------------------------- */
 
 PairSPHViscousDoubleSum::PairSPHViscousDoubleSum(LAMMPS *lmp) :
-    PairSPHBase(lmp, "sph/viscous/double-sum", "nu"), gradient_form_(0),
-    volume_(VolumeInterpolation::Linear), dynamic_(DynamicViscosity::Local), trace_3d_(1),
-    nu_variable_index_(-1), nu_(nullptr), eta_(nullptr), sigma_(nullptr), nmax_(0),
-    comm_stage_(CommStage::KinematicViscosity)
+    PairSPHViscousBase(lmp, "sph/viscous/double-sum"), gradient_form_(0),
+    volume_(VolumeInterpolation::Linear), trace_3d_(1), sigma_(nullptr), nmax_(0)
 {
-  comm_forward = 1;
-  comm_reverse = 1;
 }
 
 PairSPHViscousDoubleSum::~PairSPHViscousDoubleSum()
 {
-  memory->destroy(nu_);
-  memory->destroy(eta_);
   memory->destroy(sigma_);
 }
 
@@ -76,14 +66,6 @@ void PairSPHViscousDoubleSum::settings(int narg, char **arg)
       else
         error->all(FLERR, "Pair style sph/viscous/double-sum volume must be linear or point, "
                           "not {}", value);
-    } else if (key == "viscosity") {
-      if (value == "local")
-        dynamic_ = DynamicViscosity::Local;
-      else if (value == "smoothed")
-        dynamic_ = DynamicViscosity::Smoothed;
-      else
-        error->all(FLERR, "Pair style sph/viscous/double-sum viscosity must be local or smoothed, "
-                          "not {}", value);
     } else if (key == "trace") {
       if (value == "3d")
         trace_3d_ = 1;
@@ -92,27 +74,11 @@ void PairSPHViscousDoubleSum::settings(int narg, char **arg)
       else
         error->all(FLERR, "Pair style sph/viscous/double-sum trace must be 3d or dim, not {}",
                    value);
-    } else if (key == "nu") {
-      if (!utils::strmatch(value, "^v_"))
-        error->all(FLERR, "Pair style sph/viscous/double-sum nu takes an atom-style variable "
-                          "v_name, not {}", value);
-      nu_variable_ = value.substr(2);
-    } else {
+    } else if (!parse_viscosity_keyword(key, value)) {
       error->all(FLERR, "Unknown pair style sph/viscous/double-sum keyword: {}", key);
     }
     iarg += 2;
   }
-}
-
-/* ----------------------------------------------------------------------
-   pair_coeff I I nu : the kinematic viscosity of atom type(s) I
-------------------------------------------------------------------------- */
-
-void PairSPHViscousDoubleSum::check_parameter(double value, const char *text)
-{
-  if (value < 0.0)
-    error->all(FLERR, "Pair coeff for sph/viscous/double-sum: kinematic viscosity must be >= 0, "
-                      "not {}", text);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -123,100 +89,13 @@ void PairSPHViscousDoubleSum::add_requests(FixSPHGodunov &hub)
                                 "Pair style sph/viscous/double-sum");
 }
 
-void PairSPHViscousDoubleSum::init_style()
-{
-  PairSPHBase::init_style();
-  if (!nu_variable_.empty()) {
-    nu_variable_index_ = input->variable->find(nu_variable_.c_str());
-    if (nu_variable_index_ < 0)
-      error->all(FLERR, "Pair style sph/viscous/double-sum: variable {} for nu does not exist",
-                 nu_variable_);
-    if (!input->variable->atomstyle(nu_variable_index_))
-      error->all(FLERR, "Pair style sph/viscous/double-sum: variable {} for nu is not atom-style",
-                 nu_variable_);
-  }
-}
-
 /* ---------------------------------------------------------------------- */
 
 void PairSPHViscousDoubleSum::grow_arrays()
 {
   if (atom->nmax <= nmax_) return;
   nmax_ = atom->nmax;
-  memory->grow(nu_, nmax_, "pair:nu");
-  memory->grow(eta_, nmax_, "pair:eta");
   memory->grow(sigma_, nmax_, STRESS_COMPONENTS, "pair:sigma");
-}
-
-/* ----------------------------------------------------------------------
-   nu and eta of every owned and ghost atom
-------------------------------------------------------------------------- */
-
-void PairSPHViscousDoubleSum::update_viscosities()
-{
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  const int *type = atom->type;
-
-  if (nu_variable_index_ >= 0) {
-    input->variable->compute_atom(nu_variable_index_, 0, nu_, 1, 0);
-    for (int i = 0; i < nlocal; i++)
-      if (!(nu_[i] >= 0.0))
-        error->one(FLERR, "Pair style sph/viscous/double-sum: variable {} gives atom {} the "
-                   "kinematic viscosity {}; it must be >= 0", nu_variable_, atom->tag[i], nu_[i]);
-    comm_stage_ = CommStage::KinematicViscosity;
-    comm->forward_comm(this, 1);
-  } else {
-    for (int i = 0; i < nall; i++) nu_[i] = type_parameter_[type[i]];
-  }
-
-  if (dynamic_ == DynamicViscosity::Smoothed) {
-    SPHGodunov::with_kernel(hub_->kernel(), domain->dimension,
-                            [&](auto kernel) { smooth_dynamic_viscosity(kernel); });
-    comm_stage_ = CommStage::DynamicViscosity;
-    comm->forward_comm(this, 1);
-  } else {
-    const double *rho = hub_->density();
-    for (int i = 0; i < nall; i++) eta_[i] = rho[i] * nu_[i];
-  }
-
-  double scale = std::numeric_limits<double>::infinity();
-  const double *h = hub_->smoothing_length();
-  for (int i = 0; i < nlocal; i++)
-    if (nu_[i] > 0.0) scale = std::min(scale, h[i] * h[i] / nu_[i]);
-  hub_->report_viscous_timescale(scale);
-}
-
-/* ----------------------------------------------------------------------
-   eta_i = sum_j m_j nu_j W(x_i - x_j, sqrt(2) h_ij), h_ij = (h_i + h_j)/2   eq. (34)
-   the kernel is symmetric in i and j, so the half list adds to both
-------------------------------------------------------------------------- */
-
-template <class Kernel> void PairSPHViscousDoubleSum::smooth_dynamic_viscosity(const Kernel &kernel)
-{
-  double **x = atom->x;
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  const int newton_pair = force->newton_pair;
-  const double *h = hub_->smoothing_length();
-  const double s = hub_->mutual_smoothing_factor();
-
-  for (int i = 0; i < nall; i++) eta_[i] = 0.0;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const double mi = hub_->particle_mass(i);
-    eta_[i] += mi * nu_[i] * kernel.value(0.0, s * h[i]);
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      double rsq = 0.0;
-      for (int b = 0; b < Kernel::dimension; b++) rsq += (x[i][b] - x[j][b]) * (x[i][b] - x[j][b]);
-      const double w = kernel.value(rsq, s * 0.5 * (h[i] + h[j]));
-      eta_[i] += hub_->particle_mass(j) * nu_[j] * w;
-      if (newton_pair || j < nlocal) eta_[j] += mi * nu_[i] * w;
-    }
-  }
-  if (newton_pair) comm->reverse_comm(this);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -278,8 +157,9 @@ template <class Kernel> void PairSPHViscousDoubleSum::add_viscous_forces(const K
 
       const auto vol =
           SPHGodunov::pair_volumes(volume_, rho[i], rho[j], std::sqrt(work_rsq_[k]), h[i], h[j]);
-      const double ci = eta_[i] * vol.at_hi * fi;
-      const double cj = eta_[j] * vol.at_hj * fj;
+      const auto eta = pair_viscosity(i, j);
+      const double ci = eta.at_i * vol.at_hi * fi;
+      const double cj = eta.at_j * vol.at_hj * fj;
       const double *sigma_j = sigma_[j];
       const double mj = hub_->particle_mass(j);
       double bracket[3], vstar_dot = 0.0;
@@ -308,65 +188,27 @@ template <class Kernel> void PairSPHViscousDoubleSum::add_viscous_forces(const K
 
 /* ---------------------------------------------------------------------- */
 
-int PairSPHViscousDoubleSum::pack_forward_comm(int n, int *list_send, double *buf, int, int *)
-{
-  const double *src = comm_stage_ == CommStage::KinematicViscosity ? nu_ : eta_;
-  for (int k = 0; k < n; k++) buf[k] = src[list_send[k]];
-  return n;
-}
-
-void PairSPHViscousDoubleSum::unpack_forward_comm(int n, int first, double *buf)
-{
-  double *dst = comm_stage_ == CommStage::KinematicViscosity ? nu_ : eta_;
-  for (int k = 0; k < n; k++) dst[first + k] = buf[k];
-}
-
-// the smoothed viscosity that ghost atoms collected goes back to their owners
-int PairSPHViscousDoubleSum::pack_reverse_comm(int n, int first, double *buf)
-{
-  for (int k = 0; k < n; k++) buf[k] = eta_[first + k];
-  return n;
-}
-
-void PairSPHViscousDoubleSum::unpack_reverse_comm(int n, int *list_recv, double *buf)
-{
-  for (int k = 0; k < n; k++) eta_[list_recv[k]] += buf[k];
-}
-
-/* ---------------------------------------------------------------------- */
-
 void PairSPHViscousDoubleSum::write_restart_settings(FILE *fp)
 {
-  int settings[4] = {gradient_form_, static_cast<int>(volume_), static_cast<int>(dynamic_),
-                     trace_3d_};
-  fwrite(settings, sizeof(int), 4, fp);
-  int len = nu_variable_.size();
-  fwrite(&len, sizeof(int), 1, fp);
-  if (len) fwrite(nu_variable_.data(), sizeof(char), len, fp);
+  int settings[3] = {gradient_form_, static_cast<int>(volume_), trace_3d_};
+  fwrite(settings, sizeof(int), 3, fp);
+  write_viscosity_settings(fp);
 }
 
 void PairSPHViscousDoubleSum::read_restart_settings(FILE *fp)
 {
-  int settings[4], len = 0;
-  if (comm->me == 0) {
-    utils::sfread(FLERR, settings, sizeof(int), 4, fp, nullptr, error);
-    utils::sfread(FLERR, &len, sizeof(int), 1, fp, nullptr, error);
-  }
-  MPI_Bcast(settings, 4, MPI_INT, 0, world);
-  MPI_Bcast(&len, 1, MPI_INT, 0, world);
-  std::string name(len, ' ');
-  if (comm->me == 0 && len) utils::sfread(FLERR, &name[0], sizeof(char), len, fp, nullptr, error);
-  MPI_Bcast(&name[0], len, MPI_CHAR, 0, world);
+  int settings[3];
+  if (comm->me == 0) utils::sfread(FLERR, settings, sizeof(int), 3, fp, nullptr, error);
+  MPI_Bcast(settings, 3, MPI_INT, 0, world);
   gradient_form_ = settings[0];
   volume_ = static_cast<VolumeInterpolation>(settings[1]);
-  dynamic_ = static_cast<DynamicViscosity>(settings[2]);
-  trace_3d_ = settings[3];
-  nu_variable_ = name;
+  trace_3d_ = settings[2];
+  read_viscosity_settings(fp);
 }
 
 /* ---------------------------------------------------------------------- */
 
 double PairSPHViscousDoubleSum::memory_usage()
 {
-  return (double) nmax_ * (2 + STRESS_COMPONENTS) * sizeof(double);
+  return PairSPHViscousBase::memory_usage() + (double) nmax_ * STRESS_COMPONENTS * sizeof(double);
 }

@@ -10,6 +10,7 @@
 #include "pair_godunov_sph.h"
 #include "pair_sph_standard.h"
 #include "pair_sph_viscous_double_sum.h"
+#include "pair_sph_viscous_single_sum.h"
 
 using namespace LAMMPS_NS;
 
@@ -66,4 +67,7 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
   register_style(register_plugin, lmp, handle, "pair", "sph/viscous/double-sum",
                  "SPH-GODUNOV double-summation shear viscosity", &pair_creator<PairSPHViscousDoubleSum>,
                  nullptr);
+  register_style(register_plugin, lmp, handle, "pair", "sph/viscous/single-sum",
+                 "SPH-GODUNOV single-sum (Morris) shear viscosity",
+                 &pair_creator<PairSPHViscousSingleSum>, nullptr);
 }

@@ -1,0 +1,74 @@
+/* -*- c++ -*- -------------------------------------------------------------
+   SPH-GODUNOV: what the viscous pair styles share (not a style itself): the
+   viscosity model. Kinematic viscosity nu per atom type (pair_coeff) or per
+   atom (an atom-style variable), the dynamic viscosity eta of every owned and
+   ghost atom (local rho nu, smoothed eq. (34), or the pairwise harmonic mean),
+   and the viscous timescale h^2/nu reported to fix sph/godunov.
+   Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PAIR_SPH_VISCOUS_BASE_H
+#define LMP_PAIR_SPH_VISCOUS_BASE_H
+
+#include "pair_sph_base.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+class PairSPHViscousBase : public PairSPHBase {
+ public:
+  PairSPHViscousBase(class LAMMPS *, const char *style);
+  ~PairSPHViscousBase() override;
+  void init_style() override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+ protected:
+  /// local: eta = rho nu; smoothed: eq. (34); harmonic: eta = rho nu, and each pair takes
+  /// 2 eta_i eta_j / (eta_i + eta_j) for both eta_i and eta_j (docs/theory.md section 3)
+  enum class DynamicViscosity { Local, Smoothed, Harmonic };
+
+  DynamicViscosity dynamic_;
+  double *eta_;    // dynamic viscosity of owned and ghost atoms
+
+  /// parses `viscosity local|smoothed|harmonic` and `nu v_name`; false for other keys
+  bool parse_viscosity_keyword(const std::string &key, const std::string &value);
+  /// nu and eta of every owned and ghost atom; reports min h^2/nu to the hub
+  void update_viscosities();
+  void write_viscosity_settings(FILE *);
+  void read_viscosity_settings(FILE *);
+
+  /// the two dynamic viscosities a pair uses for i and for j
+  struct PairViscosity {
+    double at_i, at_j;
+  };
+  PairViscosity pair_viscosity(int i, int j) const
+  {
+    if (dynamic_ != DynamicViscosity::Harmonic) return {eta_[i], eta_[j]};
+    const double sum = eta_[i] + eta_[j];
+    const double mean = sum > 0.0 ? 2.0 * eta_[i] * eta_[j] / sum : 0.0;
+    return {mean, mean};
+  }
+
+ private:
+  enum class CommStage { KinematicViscosity, DynamicViscosity };
+
+  std::string nu_variable_;    // atom-style variable for nu, or empty
+  int nu_variable_index_;
+  double *nu_;                 // kinematic viscosity of owned and ghost atoms
+  int nmax_;
+  CommStage comm_stage_;
+
+  void check_parameter(double value, const char *text) override;
+  const char *material_column() const override { return "nu"; }
+  void grow_viscosity_arrays();
+  template <class Kernel> void smooth_dynamic_viscosity(const Kernel &);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,98 @@
+// SPH-GODUNOV: pair_style sph/viscous/single-sum (docs/theory.md section 3).
+// Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
+
+#include "pair_sph_viscous_single_sum.h"
+
+#include "fix_sph_godunov.h"
+#include "sph_kernel.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "neigh_list.h"
+
+using namespace LAMMPS_NS;
+
+PairSPHViscousSingleSum::PairSPHViscousSingleSum(LAMMPS *lmp) :
+    PairSPHViscousBase(lmp, "sph/viscous/single-sum")
+{
+}
+
+/* ----------------------------------------------------------------------
+   pair_style sph/viscous/single-sum keyword value ...
+------------------------------------------------------------------------- */
+
+void PairSPHViscousSingleSum::settings(int narg, char **arg)
+{
+  for (int iarg = 0; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg)
+      utils::missing_cmd_args(FLERR, "pair_style sph/viscous/single-sum " + key, error);
+    if (!parse_viscosity_keyword(key, arg[iarg + 1]))
+      error->all(FLERR, "Unknown pair style sph/viscous/single-sum keyword: {}", key);
+  }
+}
+
+void PairSPHViscousSingleSum::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  update_viscosities();
+  SPHGodunov::with_kernel(hub_->kernel(), domain->dimension,
+                          [&](auto kernel) { add_viscous_forces(kernel); });
+}
+
+/* ----------------------------------------------------------------------
+   a_i = sum_j m_j (eta_i + eta_j)/(rho_i rho_j) F_ij (v_i - v_j),
+   F_ij = (F(r, s h_i) + F(r, s h_j))/2, grad_i W = F (x_i - x_j)
+   (Morris, Fox & Zhu 1997; docs/theory.md section 3: nu Laplacian v for a
+   uniform eta, to second order in h). de_i/dt takes v*_ij . (the pair term),
+   v*_ij = (v_i + v_j)/2, as the double sum does: the pair conserves the total
+   energy, and du_i/dt gains -(m_j/2) C_ij |v_i - v_j|^2 >= 0, C_ij the
+   coefficient (eta_i + eta_j) F_ij/(rho_i rho_j) <= 0.
+------------------------------------------------------------------------- */
+
+template <class Kernel> void PairSPHViscousSingleSum::add_viscous_forces(const Kernel &)
+{
+  constexpr int DIM = Kernel::dimension;
+  double **v = atom->v;
+  double **f = hub_->sph_force();    // the SPH forces alone; the hub adds them to atom->f
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double *rho = hub_->density();
+  const double *h = hub_->smoothing_length();
+  double *dedt = hub_->energy_rate();
+  const double s = hub_->mutual_smoothing_factor();
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const double mi = hub_->particle_mass(i);
+    double force_i[3] = {0.0, 0.0, 0.0};
+    double energy_rate_i = 0.0;
+
+    const int nneigh = kernel_gradients_of_neighbours<Kernel>(i, s, h);
+    for (int k = 0; k < nneigh; k++) {
+      const int j = work_index_[k];
+      const auto eta = pair_viscosity(i, j);
+      const double coefficient =
+          (eta.at_i + eta.at_j) / (rho[i] * rho[j]) * 0.5 * (work_fi_[k] + work_fj_[k]);
+      if (coefficient == 0.0) continue;
+      const double mj = hub_->particle_mass(j);
+      double term[3], vstar_dot = 0.0;
+      for (int a = 0; a < DIM; a++) {
+        term[a] = coefficient * (v[i][a] - v[j][a]);
+        vstar_dot += 0.5 * (v[i][a] + v[j][a]) * term[a];
+      }
+      const double mimj = mi * mj;
+      for (int a = 0; a < DIM; a++) force_i[a] += mimj * term[a];
+      energy_rate_i += mj * vstar_dot;
+      if (newton_pair || j < nlocal) {
+        for (int a = 0; a < DIM; a++) f[j][a] -= mimj * term[a];
+        dedt[j] -= mi * vstar_dot;
+      }
+    }
+
+    for (int a = 0; a < DIM; a++) f[i][a] += force_i[a];
+    dedt[i] += energy_rate_i;
+  }
+}
