@@ -39,8 +39,8 @@ SLOTS = {
     "fix_sph_godunov_block": "fix blocks walls sph/godunov/block",
     "fix_sph_godunov_integrate": "fix integrate fluid sph/godunov/integrate",
 }
-# the hydrodynamic pair pages take the place of the pair line
-PAIR_PAGES = ("pair_godunov_sph", "pair_sph_standard")
+# the other pair pages take the place of the pair line
+PAIR_PAGES = ("pair_godunov_sph", "pair_sph_standard", "pair_sph_viscous_single_sum")
 ORDER = ["fix_sph_godunov", "pair_sph_viscous_double_sum", "fix_sph_godunov_block",
          "fix_sph_godunov_integrate"]
 

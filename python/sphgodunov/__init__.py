@@ -14,7 +14,7 @@ from importlib import metadata
 __all__ = ["plugin_dir", "plugin_file", "lammps_plugin_dir", "lammps", "STYLES"]
 
 STYLES = {
-    "pair": ["godunov/sph", "sph/standard", "sph/viscous/double-sum"],
+    "pair": ["godunov/sph", "sph/standard", "sph/viscous/double-sum", "sph/viscous/single-sum"],
     "fix": ["sph/godunov", "sph/godunov/integrate", "sph/godunov/block"],
 }
 
