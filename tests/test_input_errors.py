@@ -82,6 +82,10 @@ ERRORS = [
     ("hub", "variable nuv atom 0.1-x\npair_style sph/viscous/double-sum nu v_nuv\npair_coeff * * 0.1\nrun 0",
      "it must be >= 0"),
     ("box", VISCOUS + "run 0", "Pair style sph/viscous/double-sum requires fix sph/godunov"),
+    ("two types", "pair_style hybrid/overlay godunov/sph sph/viscous/double-sum\npair_coeff * * godunov/sph 1.4\n"
+                  "pair_coeff 1 1 sph/viscous/double-sum 0.1\npair_coeff 2 2 sph/viscous/double-sum 0.2\n"
+                  "comm_modify vel yes\ncreate_atoms 1 single 0.5 0.5 0\nmass * 1.0\nrun 0",
+     "atom types 1 and 2 both have its nu, but no pair_coeff gave it the pairs 1 2"),
     # ---- pair_style sph/viscous/single-sum: the same viscosity model ----------------
     ("hub", "pair_style sph/viscous/single-sum\npair_coeff * * -0.1", "Pair coeff for sph/viscous/single-sum: kinematic viscosity must be >= 0, not -0.1"),
     ("hub", "pair_style sph/viscous/single-sum volume linear", "Unknown pair style sph/viscous/single-sum keyword: volume"),

@@ -272,6 +272,7 @@ void FixSPHGodunov::collect_requests()
   int clients = 0;
   for (Pair *style : pair_styles_in_force(force))
     if (auto client = dynamic_cast<Client *>(style)) {
+      client->check_type_pairs();
       client->add_requests(*this);
       ++clients;
     }

@@ -51,6 +51,9 @@ class FixSPHGodunov : public Fix {
   class Client {
    public:
     virtual void add_requests(FixSPHGodunov &hub) = 0;
+    /// stops with an error if the pair style will skip pairs it must see (asked after the
+    /// pair styles' init, so that a hybrid has handed out its type pairs)
+    virtual void check_type_pairs() const {}
 
    protected:
     ~Client() = default;

@@ -8,6 +8,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "force.h"
 #include "memory.h"
 #include "neighbor.h"
 
@@ -149,11 +150,33 @@ void PairSPHBase::init_style()
 {
   hub_ = FixSPHGodunov::find(lmp, ("Pair style " + style_).c_str());
   neighbor->add_request(this);    // half list: every pair term is antisymmetric
+  initialised_pairs_.assign((atom->ntypes + 1) * (atom->ntypes + 1), 0);
 }
 
-double PairSPHBase::init_one(int, int)
+double PairSPHBase::init_one(int i, int j)
 {
+  initialised_pairs_[i * (atom->ntypes + 1) + j] = 1;
   return hub_->cutoff();
+}
+
+/* ----------------------------------------------------------------------
+   two types that both have this style's parameter must interact through it;
+   in a hybrid, `pair_coeff 1 1 STYLE a` and `pair_coeff 2 2 STYLE b` leave
+   the pairs 1-2 to the other sub-styles, and this style would never see them
+------------------------------------------------------------------------- */
+
+void PairSPHBase::check_type_pairs() const
+{
+  const int n = atom->ntypes;
+  if (static_cast<int>(initialised_pairs_.size()) != (n + 1) * (n + 1)) return;
+  for (int i = 1; i <= n; i++)
+    for (int j = i + 1; j <= n; j++)
+      if (setflag[i][i] && setflag[j][j] && !initialised_pairs_[i * (n + 1) + j])
+        error->all(FLERR, "Pair style {} in pair_style {}: atom types {} and {} both have its {}, "
+                   "but no pair_coeff gave it the pairs {} {}, so they would not interact through "
+                   "it; give it all its types first (pair_coeff * * {} value, or a materials "
+                   "file), then the types that differ", style_, force->pair_style, i, j,
+                   parameter_, i, j, style_);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -30,12 +30,16 @@ class PairSPHBase : public Pair, public FixSPHGodunov::Client {
   double init_one(int, int) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
+  void check_type_pairs() const override;
 
  protected:
   std::string style_;        // the style name, for messages
   std::string parameter_;    // the per-type parameter's name in pair_coeff
   FixSPHGodunov *hub_;
   double *type_parameter_;   // the parameter per atom type
+  /// the type pairs init_one was called for: all of them, except in a hybrid, which calls a
+  /// sub-style only for the pairs pair_coeff gave it
+  std::vector<char> initialised_pairs_;
 
   /// per-i neighbour buffers, filled by kernel_gradients_of_neighbours()
   std::vector<int> work_index_;
