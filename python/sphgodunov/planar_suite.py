@@ -1,0 +1,339 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
+"""The planar validation suite of Cha & Wood Sec. 4 in one command: runs the example inputs
+(couette, high_re, two_layers) with the wheel's lmp, shows a progress bar with the elapsed
+and remaining time of each run, scores every output against its analytic solution, and
+writes the figures, results.json and table.md into one folder. docs/validation.md explains
+the cases and the numbers.
+
+usage: python examples/planar_suite.py --out results [--fast] [--np 2] [--only couette,...]
+"""
+
+import argparse
+import dataclasses
+import json
+import os
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+from .analytic import (counter_moving_velocity, couette_velocity, two_layer_time,
+                       two_layer_velocity, viscous_time)
+from .couette import profiles
+
+V0 = 0.1
+GROUPS = ("couette", "high_re", "re_sweep", "two_layers")
+
+
+@dataclasses.dataclass
+class Case:
+    """One run of an example input and how to score it."""
+    name: str                 # its folder under --out
+    group: str                # one of GROUPS
+    example: str              # the input, relative to examples/
+    variables: dict           # -var NAME VALUE
+    times: list               # output times in units of t_nu
+    exact: object = None      # v_x(y, t/t_nu) or None
+
+    @property
+    def tend(self):
+        return max(self.times)
+
+
+def plates(nu, counter=False):
+    """eq. (26) or eq. (33) as a function of y and t/t_nu."""
+    t_nu = viscous_time(nu)
+    if counter:
+        return lambda y, t: counter_moving_velocity(y, t * t_nu, nu, v0=V0)
+    return lambda y, t: couette_velocity(y, t * t_nu, nu, v0=V0)
+
+
+def layers(nu_upper, nu_lower, rho_upper=1.0, rho_lower=1.0):
+    """eqs. (37)-(38) as a function of y and t/t_nu, t_nu of eq. (39)."""
+    t_nu = two_layer_time(nu_upper, nu_lower)
+    return lambda y, t: two_layer_velocity(y, t * t_nu, nu_upper, nu_lower, v0=V0,
+                                           rho_upper=rho_upper, rho_lower=rho_lower)
+
+
+def cases(fast=False):
+    """The runs of the suite: the paper's resolution, or a reduced one (fast) for the tests."""
+    out = []
+    times = [0.01, 0.03, 0.07, 0.15, 0.5]
+    # Couette start-up, Figs. 1-2: nu = 1 and 0.1, with and without hydrodynamics, over n
+    for n in ([16] if fast else [32, 50, 100]):
+        for hydro in ("no", "yes"):
+            for nu in (1.0, 0.1):
+                t = [0.01, 0.03] if fast else (times[:4] if n == 100 else times)
+                out.append(Case(f"couette_n{n}_nu{nu:g}_hydro{hydro}", "couette", "couette/in.couette",
+                                dict(n=n, nu=nu, hydro=hydro), t, plates(nu)))
+    # High Re, Figs. 3-4: counter-moving plates, nu = 1e-3 (Re = 100) and 0.1 (Re = 1)
+    n_high = 16 if fast else 32
+    for viscous in ("double-sum", "single-sum"):
+        out.append(Case(f"high_re_{viscous}", "high_re", "high_re/in.high_re",
+                        dict(n=n_high, viscous=viscous), [0.01, 0.03] if fast else
+                        [0.01, 0.03, 0.07, 0.15, 0.2, 0.5], plates(1e-3, counter=True)))
+    hydro_times = [0.01] if fast else [0.01, 0.03, 0.07, 0.15, 0.2]
+    for viscous, order in (("double-sum", 2), ("double-sum", 1), ("single-sum", 2)):
+        out.append(Case(f"high_re_{viscous}_hydro_order{order}", "high_re", "high_re/in.high_re",
+                        dict(n=n_high, viscous=viscous, hydro="yes", order=order), hydro_times,
+                        plates(1e-3, counter=True)))
+    out.append(Case("high_re_re1_hydro", "high_re", "high_re/in.high_re",
+                    dict(n=n_high, nu=0.1, hydro="yes", viscous="double-sum"),
+                    [0.03] if fast else [0.5], plates(0.1, counter=True)))
+    # Re sweep: where the counter-moving flow leaves the laminar state, viscosity only
+    for viscous in ("double-sum", "single-sum"):
+        for nu in ([1e-2, 1e-3] if fast else [1e-2, 3e-3, 1e-3, 3e-4, 1e-4]):
+            out.append(Case(f"re_sweep_{viscous}_nu{nu:g}", "re_sweep", "high_re/in.high_re",
+                            dict(n=n_high, nu=nu, viscous=viscous), [0.03] if fast else [0.2, 0.5],
+                            plates(nu, counter=True)))
+    # Two layers, Figs. 5-6
+    n_layers = 16 if fast else 64
+    layer_times = [0.01, 0.03] if fast else times
+    for figure, (nu_u, nu_l) in (("fig5", (0.1, 0.2)), ("fig6", (0.5, 0.1))):
+        for viscous, viscosity in (("double-sum", "local"), ("double-sum", "smoothed"),
+                                   ("double-sum", "harmonic"), ("single-sum", "local"),
+                                   ("single-sum", "harmonic")):
+            out.append(Case(f"two_layers_{figure}_{viscous}_{viscosity}", "two_layers",
+                            "two_layers/in.two_layers",
+                            dict(n=n_layers, nu_upper=nu_u, nu_lower=nu_l, viscous=viscous,
+                                 viscosity=viscosity), layer_times, layers(nu_u, nu_l)))
+        out.append(Case(f"two_layers_{figure}_double-sum_smoothed_jump", "two_layers",
+                        "two_layers/in.two_layers",
+                        dict(n=n_layers, nu_upper=nu_u, nu_lower=nu_l, viscosity="smoothed",
+                             start="jump"), layer_times, layers(nu_u, nu_l)))
+        out.append(Case(f"two_layers_{figure}_double-sum_smoothed_hydro", "two_layers",
+                        "two_layers/in.two_layers",
+                        dict(n=n_layers, nu_upper=nu_u, nu_lower=nu_l, viscosity="smoothed",
+                             hydro="yes"), layer_times, layers(nu_u, nu_l)))
+    return out
+
+
+# ---- running ------------------------------------------------------------------------------
+
+def lmp_command(nprocs):
+    """The wheel's lmp beside this Python, under the mpich wheel's mpirun for nprocs > 1."""
+    bindir = os.path.dirname(sys.executable)
+    command = [os.path.join(bindir, "lmp")]
+    if nprocs > 1:
+        command = [os.path.join(bindir, "mpirun"), "-np", str(nprocs)] + command
+    return command
+
+
+def last_time(log):
+    """t/t_nu of the last thermo line of a log (column 3 of the examples' thermo), or 0."""
+    try:
+        with open(log) as f:
+            lines = f.readlines()[-40:]
+    except OSError:
+        return 0.0
+    for line in reversed(lines):
+        words = line.split()
+        if len(words) >= 3 and words[0].isdigit():
+            try:
+                return float(words[2])
+            except ValueError:
+                continue
+    return 0.0
+
+
+def first_error(log):
+    try:
+        with open(log) as f:
+            return next((line.strip() for line in f if line.startswith("ERROR")), "")
+    except OSError:
+        return ""
+
+
+def run_case(case, examples, out, nprocs, index, total, stream=sys.stdout):
+    """Run one case with a progress bar; returns (seconds, error text or '')."""
+    folder = os.path.join(out, case.name)
+    os.makedirs(folder, exist_ok=True)
+    log = os.path.join(folder, "log.lammps")
+    args = ["-in", os.path.basename(case.example), "-log", log, "-screen", "none", "-nocite",
+            "-var", "out", folder, "-var", "tend", str(case.tend)]
+    for name, value in case.variables.items():
+        args += ["-var", name, str(value)]
+    args += ["-var", "tout"] + [str(t) for t in case.times]
+    start = time.time()
+    process = subprocess.Popen(lmp_command(nprocs) + args,
+                               cwd=os.path.join(examples, os.path.dirname(case.example)),
+                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    while process.poll() is None:
+        time.sleep(0.5)
+        progress(stream, index, total, case.name, last_time(log) / case.tend, time.time() - start)
+    seconds = time.time() - start
+    progress(stream, index, total, case.name, 1.0 if process.returncode == 0 else
+             last_time(log) / case.tend, seconds, done=True)
+    error = "" if process.returncode == 0 else (first_error(log) or process.stderr.read()[-300:])
+    return seconds, error
+
+
+def progress(stream, index, total, name, fraction, elapsed, done=False):
+    fraction = min(max(fraction, 0.0), 1.0)
+    bar = "#" * int(20 * fraction) + "-" * (20 - int(20 * fraction))
+    remaining = elapsed * (1.0 - fraction) / fraction if fraction > 0.0 else float("nan")
+    tail = f"{elapsed:6.0f} s" + ("" if done else f", ~{remaining:.0f} s to go")
+    stream.write(f"\r[{index}/{total}] {name:48s} [{bar}] {100 * fraction:3.0f}% {tail}   ")
+    if done:
+        stream.write("\n")
+    stream.flush()
+
+
+# ---- scoring ------------------------------------------------------------------------------
+
+def row_spread(profile, n):
+    """rms of v - (the mean of v over its lattice row), both components, units of v0: zero
+    for a flow that does not vary along x (the dispersion of Fig. 4)."""
+    rows = np.floor(profile["y"] * n).astype(int)
+    spread = []
+    for component in ("vx", "vy"):
+        values = profile[component]
+        means = {row: values[rows == row].mean() for row in np.unique(rows)}
+        spread.append(values - np.array([means[row] for row in rows]))
+    return float(np.sqrt(np.mean(spread[0] ** 2 + spread[1] ** 2)) / V0)
+
+
+def score(case, folder):
+    """{t: {rms, max, spread}} of the outputs the run wrote."""
+    result = {}
+    n = int(case.variables["n"])
+    for t, profile in profiles(folder).items():
+        entry = {"spread": row_spread(profile, n)}
+        if case.exact is not None:
+            error = profile["vx"] - case.exact(profile["y"], t)
+            entry["rms"] = float(np.sqrt(np.mean(error ** 2)) / V0)
+            entry["max"] = float(np.abs(error).max() / V0)
+        result[t] = entry
+    return result
+
+
+def table(results):
+    """The Markdown error table of all runs."""
+    lines = ["| run | t/t_nu | rms error | max error | row spread | wall (s) | note |",
+             "|---|---|---|---|---|---|---|"]
+    for name, entry in results.items():
+        note = entry["error"][:80] if entry["error"] else ""
+        outputs = entry["outputs"] or {"-": {}}
+        for t, values in outputs.items():
+            cells = [f"{values[k]:.2e}" if k in values else "" for k in ("rms", "max", "spread")]
+            lines.append(f"| {name} | {t} | " + " | ".join(cells) + f" | {entry['seconds']:.0f} | {note} |")
+            note = ""
+    return "\n".join(lines) + "\n"
+
+
+# ---- figures ------------------------------------------------------------------------------
+
+def profile_figure(panels, png, xlabel=r"$v_x$"):
+    """One panel per (title, folder, exact): v_x against y at every output, eq. drawn in."""
+    from .plots import plt, save
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 4.0), squeeze=False)
+    for ax, (title, folder, exact, ylim) in zip(axes[0], panels):
+        y_line = np.linspace(*ylim, 400)
+        for t, profile in profiles(folder).items():
+            ax.plot(profile["vx"], profile["y"], "k.", ms=1.0)
+            ax.plot(exact(y_line, t), y_line, "r-", lw=0.8)
+        ax.set_title(title, fontsize=8)
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(r"$y$")
+        ax.set_ylim(*ylim)
+    save(fig, png)
+
+
+def velocity_gradient_xy(profile, box_x=1.0, reach=2.1):
+    """dv_x/dy of every particle by a least-squares plane through its neighbours within
+    reach * (its spacing) (periodic in x): what Fig. 4 plots against y."""
+    from scipy.spatial import cKDTree
+    x, y, vx = profile["x"] % box_x, profile["y"], profile["vx"]
+    spacing = np.sqrt(box_x * (y.max() - y.min()) / len(x))
+    tree = cKDTree(np.c_[x, y - y.min()], boxsize=[box_x, 10.0 * (y.max() - y.min()) + 1.0])
+    gradient = np.empty(len(x))
+    for i, neighbours in enumerate(tree.query_ball_point(np.c_[x, y - y.min()], reach * spacing)):
+        dx = (x[neighbours] - x[i] + 0.5 * box_x) % box_x - 0.5 * box_x
+        design = np.c_[np.ones(len(neighbours)), dx, y[neighbours] - y[i]]
+        gradient[i] = np.linalg.lstsq(design, vx[neighbours], rcond=None)[0][2]
+    return gradient
+
+
+def figures(out, results):
+    present = lambda name: name in results and results[name]["outputs"]
+    folder = lambda name: os.path.join(out, name)
+    n_max = max((c.variables["n"] for c in CASES_RUN if c.group == "couette"), default=None)
+    for hydro, fig in (("no", "fig1"), ("yes", "fig2")):
+        names = [f"couette_n{n_max}_nu{nu:g}_hydro{hydro}" for nu in (1.0, 0.1)]
+        if all(present(n) for n in names):
+            profile_figure([(f"Couette, {n}", folder(n), plates(nu), (0.0, 1.0))
+                            for n, nu in zip(names, (1.0, 0.1))], os.path.join(out, f"couette_{fig}.png"))
+    names = [c.name for c in CASES_RUN if c.group == "high_re" and "re1" not in c.name]
+    panels = [(n, folder(n), plates(1e-3, counter=True), (0.0, 1.0)) for n in names if present(n)]
+    if panels:
+        profile_figure(panels, os.path.join(out, "high_re_fig3.png"))
+    fig4 = [n for n in ("high_re_re1_hydro", "high_re_double-sum_hydro_order2") if present(n)]
+    if fig4:
+        from .plots import plt, save
+        fig, (left, right) = plt.subplots(1, 2, figsize=(8.5, 4.0))
+        for name, style in zip(fig4, ("r.", "k.")):
+            t, profile = list(profiles(folder(name)).items())[-1]
+            re = V0 / next(c for c in CASES_RUN if c.name == name).variables.get("nu", 1e-3)
+            left.plot(profile["x"] % 1.0, profile["vx"], style, ms=1.5,
+                      label=f"Re = {re:g}, t = {t} t_nu ({name})")
+            right.plot(velocity_gradient_xy(profile), profile["y"], style, ms=1.5)
+        left.set_xlabel(r"$x$"), left.set_ylabel(r"$v_x$")
+        right.set_xlabel(r"$dv_x/dy$"), right.set_ylabel(r"$y$")
+        save(fig, os.path.join(out, "high_re_fig4.png"), legend_axis=left)
+    sweep = [c for c in CASES_RUN if c.group == "re_sweep" and present(c.name)]
+    if sweep:
+        from .plots import plt, save
+        fig, ax = plt.subplots(figsize=(5.0, 4.0))
+        for viscous, style in (("double-sum", "ko-"), ("single-sum", "bs-")):
+            points = sorted((V0 / c.variables["nu"], max(v["spread"] for v in results[c.name]["outputs"].values()))
+                            for c in sweep if c.variables["viscous"] == viscous)
+            if points:
+                ax.loglog(*zip(*points), style, label=viscous)
+        ax.set_xlabel(r"Re = L v$_0$/$\nu$ (paper's definition)")
+        ax.set_ylabel("largest row spread of v / v0")
+        save(fig, os.path.join(out, "re_sweep.png"), legend_axis=ax)
+    for fig, (nu_u, nu_l) in (("fig5", (0.1, 0.2)), ("fig6", (0.5, 0.1))):
+        names = [c.name for c in CASES_RUN if c.name.startswith(f"two_layers_{fig}_") and present(c.name)
+                 and c.name.endswith(("smoothed", "single-sum_harmonic"))]
+        if names:
+            profile_figure([(n, folder(n), layers(nu_u, nu_l), (-0.5, 0.5)) for n in names],
+                           os.path.join(out, f"two_layers_{fig}.png"))
+
+
+CASES_RUN = []
+
+
+def main(argv=None, examples=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default="planar_results", help="folder for every output")
+    parser.add_argument("--fast", action="store_true", help="reduced resolution (minutes)")
+    parser.add_argument("--np", type=int, default=1, help="MPI ranks per run")
+    parser.add_argument("--only", default=",".join(GROUPS), help="groups: " + ",".join(GROUPS))
+    parser.add_argument("--no-figures", action="store_true")
+    args = parser.parse_args(argv)
+    groups = args.only.split(",")
+    unknown = [g for g in groups if g not in GROUPS]
+    if unknown:
+        parser.error(f"--only: unknown group(s) {', '.join(unknown)}; use {', '.join(GROUPS)}")
+    examples = examples or os.path.join(os.getcwd(), "examples")
+    CASES_RUN[:] = [c for c in cases(args.fast) if c.group in groups]
+    out = os.path.abspath(args.out)
+    os.makedirs(out, exist_ok=True)
+    results_file = os.path.join(out, "results.json")
+    results = json.load(open(results_file)) if os.path.exists(results_file) else {}
+    for index, case in enumerate(CASES_RUN, 1):
+        seconds, error = run_case(case, examples, out, args.np, index, len(CASES_RUN))
+        results[case.name] = {"variables": case.variables, "seconds": seconds, "error": error,
+                              "ranks": args.np,
+                              "outputs": {str(t): v for t, v in score(case, os.path.join(out, case.name)).items()}}
+        with open(results_file, "w") as f:
+            json.dump(results, f, indent=1)
+    # the table and figures cover every run in the folder, of this and of earlier invocations
+    CASES_RUN[:] = [c for c in cases(args.fast) if c.name in results]
+    with open(os.path.join(out, "table.md"), "w") as f:
+        f.write(table({c.name: results[c.name] for c in CASES_RUN}))
+    if not args.no_figures:
+        figures(out, results)
+    print(f"wrote {os.path.join(out, 'table.md')} and {results_file}")
+    return results
