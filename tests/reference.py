@@ -66,8 +66,10 @@ def single_sum_operator(x, v, m, rho, h, nu, *, smoothed=False, harmonic=False,
 
 
 def viscous_operator(x, v, m, rho, h, nu, *, symmetric=True, volume="linear",
-                     smoothed=False, harmonic=False, mutual=np.sqrt(2.0), trace=2.0 / 3.0):
-    """Acceleration (eqs. 15-18) and total-energy rate de/dt (docs/theory.md section 3)."""
+                     smoothed=False, harmonic=False, zigzag=0.0, mutual=np.sqrt(2.0),
+                     trace=2.0 / 3.0):
+    """Acceleration (eqs. 15-18) and total-energy rate de/dt (docs/theory.md section 3); with
+    zigzag c the pair term is (1 - c) (double sum) + c (single sum)."""
     d = separations(x)
     r2 = np.sum(d * d, axis=-1)
     np.fill_diagonal(r2, np.inf)          # no self pair
@@ -94,6 +96,8 @@ def viscous_operator(x, v, m, rho, h, nu, *, symmetric=True, volume="linear",
     sig_d_j = np.einsum("jab,ijb->ija", sigma, d)
     term = ((m[None, :] * eta_i * V2i * Fi)[..., None] * sig_d_i
             + (m[None, :] * eta_j * V2j * Fj)[..., None] * sig_d_j)
+    single = (m[None, :] * (eta_i + eta_j) / (rho[:, None] * rho[None, :]) * 0.5 * (Fi + Fj))
+    term = (1.0 - zigzag) * term + zigzag * single[..., None] * (v[:, None, :] - v[None, :, :])
     accel = term.sum(axis=1)
     vstar = 0.5 * (v[:, None, :] + v[None, :, :])
     dedt = np.sum(vstar * term, axis=(1, 2))

@@ -74,6 +74,8 @@ ERRORS = [
     ("hub", "pair_style sph/viscous/double-sum volume cubic", "volume must be linear or point, not cubic"),
     ("hub", "pair_style sph/viscous/double-sum viscosity mean", "viscosity must be local, smoothed or harmonic, not mean"),
     ("hub", "pair_style sph/viscous/double-sum trace 2d", "trace must be 3d or dim, not 2d"),
+    ("hub", "pair_style sph/viscous/double-sum zigzag 1.5", "zigzag must be a fraction in [0, 1], not 1.5"),
+    ("hub", "pair_style sph/viscous/double-sum zigzag some", "Expected floating point parameter"),
     ("hub", "pair_style sph/viscous/double-sum nu 0.3", "nu takes an atom-style variable v_name, not 0.3"),
     ("hub", "pair_style sph/viscous/double-sum nu v_missing\npair_coeff * * 0.1\nrun 0",
      "variable missing for nu does not exist"),

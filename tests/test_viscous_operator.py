@@ -223,7 +223,8 @@ def disordered_cloud(lmp, pair_options, style="double-sum"):
 
 @pytest.mark.parametrize("pair_options", [
     "", "gradient nonsymmetric", "volume point", "viscosity smoothed", "viscosity harmonic",
-    "nu v_nuv", "gradient nonsymmetric volume point viscosity smoothed nu v_nuv"])
+    "nu v_nuv", "zigzag 0.3", "zigzag 0.3 viscosity harmonic",
+    "gradient nonsymmetric volume point viscosity smoothed nu v_nuv"])
 def test_matches_independent_implementation(lmp, pair_options):
     c = disordered_cloud(lmp, pair_options)
     # density pass: rho_i = sum_j m_j W(h_i) (measured 8.9e-16) and h_i = 1.2 (m_i/rho_i)^(1/2)
@@ -234,7 +235,8 @@ def test_matches_independent_implementation(lmp, pair_options):
         c["x"], c["v"], c["m"], c["rho"], c["h"], c["nu"],
         symmetric="nonsymmetric" not in pair_options,
         volume="point" if "point" in pair_options else "linear",
-        smoothed="smoothed" in pair_options, harmonic="harmonic" in pair_options)
+        smoothed="smoothed" in pair_options, harmonic="harmonic" in pair_options,
+        zigzag=0.3 if "zigzag" in pair_options else 0.0)
     # measured at most 9.6e-16 (acceleration) and 9.2e-16 (de/dt) relative to the maxima
     assert np.abs(c["accel"] - accel).max() / np.abs(accel).max() < 1e-13
     assert np.abs(c["dedt"] - dedt).max() / np.abs(dedt).max() < 1e-13
@@ -245,7 +247,7 @@ def test_options_change_the_result(lmp):
     from lammps import lammps
     base = disordered_cloud(lmp, "")["accel"]
     for option in ("gradient nonsymmetric", "volume point", "viscosity smoothed",
-                   "viscosity harmonic", "nu v_nuv"):
+                   "viscosity harmonic", "nu v_nuv", "zigzag 0.1"):
         instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
         other = disordered_cloud(instance, option)["accel"]
         instance.close()

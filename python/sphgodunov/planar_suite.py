@@ -23,7 +23,8 @@ from .analytic import (counter_moving_velocity, couette_velocity, two_layer_time
 from .couette import profiles
 
 V0 = 0.1
-GROUPS = ("couette", "high_re", "re_sweep", "two_layers")
+GROUPS = ("couette", "high_re", "re_sweep", "two_layers", "density_contrast",
+          "numerical_viscosity")
 
 
 @dataclasses.dataclass
@@ -106,6 +107,27 @@ def cases(fast=False):
                         "two_layers/in.two_layers",
                         dict(n=n_layers, nu_upper=nu_u, nu_lower=nu_l, viscosity="smoothed",
                              hydro="yes"), layer_times, layers(nu_u, nu_l)))
+    # Density contrast, Fig. 7: rho 4 below (nu 0.2), 1 above (nu 0.1), with hydrodynamics
+    n_contrast = 16 if fast else 64
+    contrast_times = [0.03] if fast else [0.03, 0.1, 0.3, 1.0]
+    exact = layers(0.1, 0.2, rho_lower=4.0)
+    for method in ("godunov", "standard"):
+        for viscous, viscosity, zigzag in (("double-sum", "smoothed", 0), ("double-sum", "smoothed", 0.1),
+                                           ("single-sum", "harmonic", 0)):
+            label = f"{viscous}_{viscosity}" + (f"_zigzag{zigzag:g}" if zigzag else "")
+            out.append(Case(f"density_contrast_{method}_{label}", "density_contrast",
+                            "two_layers/in.two_layers",
+                            dict(n=n_contrast, rho_lower=4.0, nu_upper=0.1, nu_lower=0.2,
+                                 hydro="yes", method=method, viscous=viscous,
+                                 viscosity=viscosity, zigzag=zigzag), contrast_times, exact))
+    # Numerical viscosity: a shear layer with nu = 1e-4, the profile's spreading fitted
+    for n in ([16] if fast else [32, 48]):
+        for method, order in (("godunov", 1), ("godunov", 2), ("standard", 2)):
+            out.append(Case(f"numerical_viscosity_{method}{order if method == 'godunov' else ''}_n{n}",
+                            "numerical_viscosity", "two_layers/in.two_layers",
+                            dict(n=n, nu_upper=1e-4, nu_lower=1e-4, hydro="yes", method=method,
+                                 order=order, viscous="single-sum", viscosity="local"),
+                            [0.01] if fast else [0.01, 0.02], layers(1e-4, 1e-4)))
     return out
 
 
@@ -194,8 +216,38 @@ def row_spread(profile, n):
     return float(np.sqrt(np.mean(spread[0] ** 2 + spread[1] ** 2)) / V0)
 
 
+def interface(profile, exact, t):
+    """Within two smoothing lengths of the interface y = 0: the rms spread of v_x about eqs.
+    (37)-(38) and of rho about its row mean (units of v0 and of the mean density), and the
+    pressure's largest relative departure from 1/gamma (p = (gamma - 1) rho u, gamma 5/3)."""
+    near = np.abs(profile["y"]) < 2.0 * np.median(profile["d_h"])
+    rows = np.floor(profile["y"][near] * 1e6).astype(np.int64)   # one lattice row per y value
+    rho = profile["d_rho"][near]
+    rho_spread = np.concatenate([rho[rows == r] - rho[rows == r].mean() for r in np.unique(rows)])
+    pressure = (2.0 / 3.0) * profile["d_rho"] * profile["d_u"]
+    return {"interface_vx": float(np.std((profile["vx"] - exact(profile["y"], t))[near]) / V0),
+            "interface_rho": float(np.sqrt(np.mean(rho_spread ** 2)) / np.mean(rho)),
+            "pressure_blip": float(np.abs(pressure / 0.6 - 1.0).max())}
+
+
+def fitted_viscosity(case, profile, t):
+    """The nu that makes eqs. (37)-(38) fit the profile: the run starts from the profile of
+    the input's nu at t0 = t_nu/200 and spreads with nu_fit from then on."""
+    from scipy.optimize import minimize_scalar
+    nu = case.variables["nu_upper"]
+    t_nu = two_layer_time(nu, nu)
+    t0 = t_nu / 200.0
+
+    def misfit(log_nu):
+        spread = nu * t0 + np.exp(log_nu) * (t * t_nu - t0)    # nu_eff t of the profile
+        return np.mean((profile["vx"] - two_layer_velocity(profile["y"], spread, 1.0, 1.0)) ** 2)
+
+    best = minimize_scalar(misfit, bounds=(np.log(1e-7), np.log(1e-1)), method="bounded")
+    return float(np.exp(best.x))
+
+
 def score(case, folder):
-    """{t: {rms, max, spread}} of the outputs the run wrote."""
+    """{t: {rms, max, spread, ...}} of the outputs the run wrote."""
     result = {}
     n = int(case.variables["n"])
     for t, profile in profiles(folder).items():
@@ -204,20 +256,32 @@ def score(case, folder):
             error = profile["vx"] - case.exact(profile["y"], t)
             entry["rms"] = float(np.sqrt(np.mean(error ** 2)) / V0)
             entry["max"] = float(np.abs(error).max() / V0)
+        if case.group == "density_contrast":
+            entry.update(interface(profile, case.exact, t))
+        if case.group == "numerical_viscosity":
+            entry["nu_fit"] = fitted_viscosity(case, profile, t)
         result[t] = entry
     return result
 
 
+COLUMNS = (("rms", "rms error"), ("max", "max error"), ("spread", "row spread"),
+           ("interface_vx", "v_x spread at the interface"), ("interface_rho", "rho spread there"),
+           ("pressure_blip", "pressure blip"), ("nu_fit", "fitted nu"))
+
+
 def table(results):
-    """The Markdown error table of all runs."""
-    lines = ["| run | t/t_nu | rms error | max error | row spread | wall (s) | note |",
-             "|---|---|---|---|---|---|---|"]
+    """The Markdown error table of all runs (errors in v0; empty cells do not apply)."""
+    used = [(key, title) for key, title in COLUMNS
+            if any(key in v for e in results.values() for v in e["outputs"].values())]
+    lines = ["| run | t/t_nu | " + " | ".join(title for _, title in used) + " | wall (s) | ranks | note |",
+             "|---|---|" + "---|" * len(used) + "---|---|---|"]
     for name, entry in results.items():
         note = entry["error"][:80] if entry["error"] else ""
         outputs = entry["outputs"] or {"-": {}}
         for t, values in outputs.items():
-            cells = [f"{values[k]:.2e}" if k in values else "" for k in ("rms", "max", "spread")]
-            lines.append(f"| {name} | {t} | " + " | ".join(cells) + f" | {entry['seconds']:.0f} | {note} |")
+            cells = [f"{values[k]:.2e}" if k in values else "" for k, _ in used]
+            lines.append(f"| {name} | {t} | " + " | ".join(cells)
+                         + f" | {entry['seconds']:.0f} | {entry['ranks']} | {note} |")
             note = ""
     return "\n".join(lines) + "\n"
 
@@ -317,7 +381,7 @@ def main(argv=None, examples=None):
     if unknown:
         parser.error(f"--only: unknown group(s) {', '.join(unknown)}; use {', '.join(GROUPS)}")
     examples = examples or os.path.join(os.getcwd(), "examples")
-    CASES_RUN[:] = [c for c in cases(args.fast) if c.group in groups]
+    CASES_RUN[:] = [c for g in groups for c in cases(args.fast) if c.group == g]
     out = os.path.abspath(args.out)
     os.makedirs(out, exist_ok=True)
     results_file = os.path.join(out, "results.json")

@@ -29,7 +29,7 @@ static constexpr int STRESS_COMPONENTS = 9;
 
 PairSPHViscousDoubleSum::PairSPHViscousDoubleSum(LAMMPS *lmp) :
     PairSPHViscousBase(lmp, "sph/viscous/double-sum"), gradient_form_(0),
-    volume_(VolumeInterpolation::Linear), trace_3d_(1), sigma_(nullptr), nmax_(0)
+    volume_(VolumeInterpolation::Linear), trace_3d_(1), zigzag_(0.0), sigma_(nullptr), nmax_(0)
 {
 }
 
@@ -74,6 +74,11 @@ void PairSPHViscousDoubleSum::settings(int narg, char **arg)
       else
         error->all(FLERR, "Pair style sph/viscous/double-sum trace must be 3d or dim, not {}",
                    value);
+    } else if (key == "zigzag") {
+      zigzag_ = utils::numeric(FLERR, value, false, lmp);
+      if (zigzag_ < 0.0 || zigzag_ > 1.0)
+        error->all(FLERR, "Pair style sph/viscous/double-sum zigzag must be a fraction in [0, 1], "
+                          "not {}", value);
     } else if (!parse_viscosity_keyword(key, value)) {
       error->all(FLERR, "Unknown pair style sph/viscous/double-sum keyword: {}", key);
     }
@@ -140,6 +145,7 @@ template <class Kernel> void PairSPHViscousDoubleSum::add_viscous_forces(const K
   const double *h = hub_->smoothing_length();
   double *dedt = hub_->energy_rate();
   const double s = hub_->mutual_smoothing_factor();
+  const double double_sum_share = 1.0 - zigzag_;
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -160,6 +166,9 @@ template <class Kernel> void PairSPHViscousDoubleSum::add_viscous_forces(const K
       const auto eta = pair_viscosity(i, j);
       const double ci = eta.at_i * vol.at_hi * fi;
       const double cj = eta.at_j * vol.at_hj * fj;
+      // zigzag c: the share c of the single-sum operator, which damps the odd-even mode
+      const double single_sum =
+          zigzag_ > 0.0 ? zigzag_ * (eta.at_i + eta.at_j) / (rho[i] * rho[j]) * 0.5 * (fi + fj) : 0.0;
       const double *sigma_j = sigma_[j];
       const double mj = hub_->particle_mass(j);
       double bracket[3], vstar_dot = 0.0;
@@ -169,7 +178,7 @@ template <class Kernel> void PairSPHViscousDoubleSum::add_viscous_forces(const K
           si += sigma_i[3 * a + b] * del[b];
           sj += sigma_j[3 * a + b] * del[b];
         }
-        bracket[a] = ci * si + cj * sj;
+        bracket[a] = double_sum_share * (ci * si + cj * sj) + single_sum * (v[i][a] - v[j][a]);
         vstar_dot += 0.5 * (v[i][a] + v[j][a]) * bracket[a];
       }
       const double mimj = mi * mj;
@@ -192,14 +201,19 @@ void PairSPHViscousDoubleSum::write_restart_settings(FILE *fp)
 {
   int settings[3] = {gradient_form_, static_cast<int>(volume_), trace_3d_};
   fwrite(settings, sizeof(int), 3, fp);
+  fwrite(&zigzag_, sizeof(double), 1, fp);
   write_viscosity_settings(fp);
 }
 
 void PairSPHViscousDoubleSum::read_restart_settings(FILE *fp)
 {
   int settings[3];
-  if (comm->me == 0) utils::sfread(FLERR, settings, sizeof(int), 3, fp, nullptr, error);
+  if (comm->me == 0) {
+    utils::sfread(FLERR, settings, sizeof(int), 3, fp, nullptr, error);
+    utils::sfread(FLERR, &zigzag_, sizeof(double), 1, fp, nullptr, error);
+  }
   MPI_Bcast(settings, 3, MPI_INT, 0, world);
+  MPI_Bcast(&zigzag_, 1, MPI_DOUBLE, 0, world);
   gradient_form_ = settings[0];
   volume_ = static_cast<VolumeInterpolation>(settings[1]);
   trace_3d_ = settings[2];

@@ -34,6 +34,7 @@ class PairSPHViscousDoubleSum : public PairSPHViscousBase {
   int gradient_form_;    // FixSPHGodunov::GradientForm as int, for restart files
   SPHGodunov::VolumeInterpolation volume_;
   int trace_3d_;         // 1: trace factor 2/3 as in eq. (10), 0: 2/d
+  double zigzag_;        // the share of the single-sum operator (docs/theory.md section 3)
   double **sigma_;       // shear stress eq. (10), [i][3a+b], owned and ghost atoms
   int nmax_;
 
