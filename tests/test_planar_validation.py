@@ -1,7 +1,9 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
-"""The planar validation of Cha & Wood Secs. 4.3-4.4 at reduced resolution, through the example
-inputs: two viscous layers (examples/two_layers, eqs. 37-38) and the high-Re Couette flow with
-counter-moving plates (examples/high_re, eq. 33). docs/validation.md has the full tables."""
+"""The planar validation of Cha & Wood Secs. 4.3-4.5 at reduced resolution, through the example
+inputs: two viscous layers (examples/two_layers, eqs. 37-38), the density contrast against
+standard SPH, the numerical viscosity of each scheme, the high-Re Couette flow with
+counter-moving plates (examples/high_re, eq. 33), and the suite's command
+(examples/planar_suite.py). docs/validation.md has the full tables."""
 
 import os
 
@@ -12,6 +14,8 @@ from conftest import EXAMPLES, assert_same_columns, by_position, run_on_ranks
 from lammps import lammps
 from sphgodunov.analytic import counter_moving_velocity, two_layer_time, two_layer_velocity
 from sphgodunov.couette import profiles
+from sphgodunov.planar_suite import cases, fitted_viscosity, interface, layers
+from sphgodunov.planar_suite import main as planar_suite_main
 
 TWO_LAYERS = os.path.join(EXAMPLES, "two_layers", "in.two_layers")
 HIGH_RE = os.path.join(EXAMPLES, "high_re", "in.high_re")
@@ -119,3 +123,80 @@ def test_two_layers_are_independent_of_the_number_of_ranks(tmp_path, nprocs):
     parallel = by_position(profiles(str(tmp_path / f"np{nprocs}"))[0.03], 1.0 / 24)
     # measured largest difference 1.1e-15 on 2 and 3 ranks
     assert_same_columns(serial, parallel, ("x", "y", "vx", "vy", "d_rho", "d_h"), 2e-14)
+
+
+# ---- density contrast (Sec. 4.5, Fig. 7): rho 4 and nu 0.2 below, rho 1 and nu 0.1 above ----
+
+def odd_even_amplitude(profile, exact, t, n):
+    """|sum_r (-1)^r e_r| / n over the lattice rows r of the row-mean error e_r of v_x, units
+    of v0: the particle-scale zig-zag mode across the layers."""
+    error = profile["vx"] - exact(profile["y"], t)
+    rows = np.floor(profile["y"] * n).astype(int)
+    means = np.array([error[rows == r].mean() for r in range(-n // 2, n // 2)]) / 0.1
+    return float(abs(np.sum(means * (-1.0) ** np.arange(n))) / n)
+
+
+# Given the density contrast 4 (eta contrast 8) at n = 24, viscosity only, then the double sum
+# (eq. 34) grows a zig-zag mode across the rows, and zigzag 0.1 damps it. Measured at 0.3 t_nu:
+# odd-even amplitude 9.59e-3 plain and 3.17e-4 with zigzag 0.1; max error 0.149 and 0.0842.
+def test_zigzag_damps_the_odd_even_mode_at_a_viscosity_jump(tmp_path):
+    exact = layers(0.1, 0.2, rho_lower=4.0)
+    measured = {}
+    for zigzag in (0, 0.1):
+        result = run_input(TWO_LAYERS, tmp_path / f"z{zigzag}", [0.3], n=24, rho_lower=4.0,
+                           zigzag=zigzag)[0.3]
+        measured[zigzag] = (odd_even_amplitude(result, exact, 0.3, 24),
+                            np.abs(result["vx"] - exact(result["y"], 0.3)).max() / 0.1)
+    assert measured[0][0] > 9.0e-3
+    assert measured[0.1][0] < 3.3e-4
+    assert measured[0.1][1] < 0.087 < measured[0][1]
+
+
+# Given the density contrast with hydrodynamics (double sum, eq. 34), GSPH keeps the pressure
+# closer to its uniform value at the interface than standard SPH (alpha 1, beta 2), and the
+# profile closer to eqs. (37)-(38). Measured at 0.3 t_nu, n = 24: largest |p/p0 - 1| 5.06e-2
+# (GSPH) and 0.125 (standard); max error 9.02e-2 and 0.120. Thresholds 3-4% off.
+def test_density_contrast_gsph_against_standard_sph(tmp_path):
+    exact = layers(0.1, 0.2, rho_lower=4.0)
+    measured = {}
+    for method in ("godunov", "standard"):
+        profile = run_input(TWO_LAYERS, tmp_path / method, [0.3], n=24, rho_lower=4.0,
+                            hydro="yes", method=method)[0.3]
+        assert np.all(np.isfinite(profile["vx"])) and np.all(np.isfinite(profile["d_u"]))
+        measured[method] = (interface(profile, exact, 0.3)["pressure_blip"],
+                            np.abs(profile["vx"] - exact(profile["y"], 0.3)).max() / 0.1)
+    assert measured["godunov"][0] < 5.2e-2 and measured["standard"][0] > 0.12
+    assert measured["godunov"][1] < 9.3e-2 and measured["standard"][1] > 0.116
+
+
+# ---- the numerical viscosity of each scheme ----------------------------------------------
+
+# Given a shear layer with nu = 1e-4 at n = 16 and hydrodynamics, the fitted viscosity of its
+# spreading to 0.01 t_nu is (measured) 5.37e-3 for GSPH order 1, 1.87e-3 for order 2 and
+# 4.12e-3 for standard SPH with alpha 1, beta 2: each far above the nu of the run, and second
+# order the least. Thresholds 3% off.
+def test_numerical_viscosity_of_each_scheme(tmp_path):
+    fitted = {}
+    for method, order in (("godunov", 1), ("godunov", 2), ("standard", 2)):
+        case = next(c for c in cases(fast=True) if c.group == "numerical_viscosity"
+                    and c.variables["method"] == method and c.variables["order"] == order)
+        variables = {k: v for k, v in case.variables.items()}
+        result = run_input(TWO_LAYERS, tmp_path / f"{method}{order}", [0.01], **variables)
+        fitted[method, order] = fitted_viscosity(case, result[0.01], 0.01)
+    assert 5.2e-3 < fitted["godunov", 1] < 5.55e-3
+    assert 1.81e-3 < fitted["godunov", 2] < 1.93e-3
+    assert 4.0e-3 < fitted["standard", 2] < 4.25e-3
+
+
+# ---- the suite's command -----------------------------------------------------------------
+
+def test_planar_suite_writes_table_and_figures(tmp_path):
+    pytest.importorskip("matplotlib")
+    results = planar_suite_main(["--fast", "--out", str(tmp_path), "--only", "two_layers"],
+                                examples=EXAMPLES)
+    assert len(results) == 14
+    assert all(not entry["error"] for entry in results.values())
+    table = (tmp_path / "table.md").read_text()
+    assert table.count("\n| two_layers_") == 28          # 14 runs, 2 outputs each
+    for figure in ("two_layers_fig5.png", "two_layers_fig6.png"):
+        assert (tmp_path / figure).stat().st_size > 10000

@@ -108,7 +108,7 @@ def cases(fast=False):
                         dict(n=n_layers, nu_upper=nu_u, nu_lower=nu_l, viscosity="smoothed",
                              hydro="yes"), layer_times, layers(nu_u, nu_l)))
     # Density contrast, Fig. 7: rho 4 below (nu 0.2), 1 above (nu 0.1), with hydrodynamics
-    n_contrast = 16 if fast else 64
+    n_contrast = 16 if fast else 48
     contrast_times = [0.03] if fast else [0.03, 0.1, 0.3, 1.0]
     exact = layers(0.1, 0.2, rho_lower=4.0)
     for method in ("godunov", "standard"):
