@@ -113,15 +113,20 @@ def test_high_re_single_sum_stays_laminar(tmp_path):
 
 @pytest.mark.mpi
 @pytest.mark.parametrize("nprocs", [2, 3])
-def test_two_layers_are_independent_of_the_number_of_ranks(tmp_path, nprocs):
+@pytest.mark.parametrize("viscous, viscosity, zigzag", [("double-sum", "smoothed", 0),
+                                                        ("single-sum", "harmonic", 0),
+                                                        ("double-sum", "local", 0.1)])
+def test_two_layers_are_independent_of_the_number_of_ranks(tmp_path, nprocs, viscous, viscosity,
+                                                           zigzag):
     folder = os.path.dirname(TWO_LAYERS)
     run_on_ranks(lambda ranks: ["-in", TWO_LAYERS, "-log", "none", "-nocite", "-var", "n", "24",
-                                "-var", "viscosity", "smoothed", "-var", "tend", "0.03",
+                                "-var", "viscous", viscous, "-var", "viscosity", viscosity,
+                                "-var", "zigzag", str(zigzag), "-var", "tend", "0.03",
                                 "-var", "tout", "0.03", "-var", "out", str(tmp_path / f"np{ranks}")],
                  nprocs, cwd=folder)
     serial = by_position(profiles(str(tmp_path / "np1"))[0.03], 1.0 / 24)
     parallel = by_position(profiles(str(tmp_path / f"np{nprocs}"))[0.03], 1.0 / 24)
-    # measured largest difference 1.1e-15 on 2 and 3 ranks
+    # measured largest difference 1.1e-15 for each operator, on 2 and 3 ranks
     assert_same_columns(serial, parallel, ("x", "y", "vx", "vy", "d_rho", "d_h"), 2e-14)
 
 
