@@ -121,7 +121,13 @@ void PairSPHViscousDoubleSum::compute(int eflag, int vflag)
     sigma_i = SPHGodunov::shear_stress(Eigen::Map<const RowMatrix3>(grad[i]), trace_fac, dim);
   }
 
-  SPHGodunov::with_kernel(hub_->kernel(), dim, [&](auto kernel) { add_viscous_forces(kernel); });
+  // zigzag 0 (the paper's double sum) compiles without the blend
+  SPHGodunov::with_kernel(hub_->kernel(), dim, [&](auto kernel) {
+    if (zigzag_ > 0.0)
+      add_viscous_forces<decltype(kernel), true>(kernel);
+    else
+      add_viscous_forces<decltype(kernel), false>(kernel);
+  });
 }
 
 /* ----------------------------------------------------------------------
@@ -134,7 +140,8 @@ void PairSPHViscousDoubleSum::compute(int eflag, int vflag)
    a_i += m_j P_ij, a_j -= m_i P_ij.
 ------------------------------------------------------------------------- */
 
-template <class Kernel> void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
+template <class Kernel, bool BLEND>
+void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
 {
   constexpr int DIM = Kernel::dimension;
   double **v = atom->v;
@@ -168,7 +175,7 @@ template <class Kernel> void PairSPHViscousDoubleSum::add_viscous_forces(const K
       const double cj = eta.at_j * vol.at_hj * fj;
       // zigzag c: the share c of the single-sum operator, which damps the odd-even mode
       const double single_sum =
-          zigzag_ > 0.0 ? zigzag_ * (eta.at_i + eta.at_j) / (rho[i] * rho[j]) * 0.5 * (fi + fj) : 0.0;
+          BLEND ? zigzag_ * (eta.at_i + eta.at_j) / (rho[i] * rho[j]) * 0.5 * (fi + fj) : 0.0;
       const double *sigma_j = sigma_[j];
       const double mj = hub_->particle_mass(j);
       double bracket[3], vstar_dot = 0.0;
@@ -178,7 +185,9 @@ template <class Kernel> void PairSPHViscousDoubleSum::add_viscous_forces(const K
           si += sigma_i[3 * a + b] * del[b];
           sj += sigma_j[3 * a + b] * del[b];
         }
-        bracket[a] = double_sum_share * (ci * si + cj * sj) + single_sum * (v[i][a] - v[j][a]);
+        bracket[a] = ci * si + cj * sj;
+        if constexpr (BLEND)
+          bracket[a] = double_sum_share * bracket[a] + single_sum * (v[i][a] - v[j][a]);
         vstar_dot += 0.5 * (v[i][a] + v[j][a]) * bracket[a];
       }
       const double mimj = mi * mj;

@@ -39,7 +39,8 @@ class PairSPHViscousDoubleSum : public PairSPHViscousBase {
   int nmax_;
 
   void grow_arrays();
-  template <class Kernel> void add_viscous_forces(const Kernel &);
+  /// BLEND: zigzag > 0, the pair term blended with the single sum's
+  template <class Kernel, bool BLEND> void add_viscous_forces(const Kernel &);
 };
 
 }    // namespace LAMMPS_NS
