@@ -5,8 +5,10 @@ high-Re and two-layer run, scored against eqs. (26), (33), (37)-(38), with figur
 Markdown table in one folder.
 
 usage: .venv/bin/python examples/planar_suite.py --out results [--fast] [--np 2]
-       [--only couette,high_re,re_sweep,two_layers]
+       [--only couette,high_re,re_sweep,two_layers,density_contrast,numerical_viscosity]
+       [--report]
   --fast: reduced resolution, a few minutes (what the test suite runs)
+  --report: run nothing; the table and figures of the runs already in --out
 """
 
 import os

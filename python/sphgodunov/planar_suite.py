@@ -345,17 +345,24 @@ def figures(out, results):
         left.set_xlabel(r"$x$"), left.set_ylabel(r"$v_x$")
         right.set_xlabel(r"$dv_x/dy$"), right.set_ylabel(r"$y$")
         save(fig, os.path.join(out, "high_re_fig4.png"), legend_axis=left)
-    sweep = [c for c in CASES_RUN if c.group == "re_sweep" and present(c.name)]
+    sweep = [c for c in CASES_RUN if c.group == "re_sweep" and c.name in results]
     if sweep:
         from .plots import plt, save
         fig, ax = plt.subplots(figsize=(5.0, 4.0))
+        first = str(min(sweep[0].times))
         for viscous, style in (("double-sum", "ko-"), ("single-sum", "bs-")):
-            points = sorted((V0 / c.variables["nu"], max(v["spread"] for v in results[c.name]["outputs"].values()))
-                            for c in sweep if c.variables["viscous"] == viscous)
-            if points:
-                ax.loglog(*zip(*points), style, label=viscous)
+            runs = sorted((c for c in sweep if c.variables["viscous"] == viscous),
+                          key=lambda c: -c.variables["nu"])
+            laminar = [(V0 / c.variables["nu"], results[c.name]["outputs"][first]["spread"])
+                       for c in runs if first in results[c.name]["outputs"]]
+            stopped = [V0 / c.variables["nu"] for c in runs if first not in results[c.name]["outputs"]]
+            if laminar:
+                ax.loglog(*zip(*laminar), style, label=f"{viscous}, at {first} t_nu")
+            if stopped:
+                ax.loglog(stopped, [1.0] * len(stopped), style[0] + "x", ms=8,
+                          label=f"{viscous}: stopped before {first} t_nu")
         ax.set_xlabel(r"Re = L v$_0$/$\nu$ (paper's definition)")
-        ax.set_ylabel("largest row spread of v / v0")
+        ax.set_ylabel("row spread of v / v0 (0: laminar)")
         save(fig, os.path.join(out, "re_sweep.png"), legend_axis=ax)
     for fig, (nu_u, nu_l) in (("fig5", (0.1, 0.2)), ("fig6", (0.5, 0.1))):
         names = [c.name for c in CASES_RUN if c.name.startswith(f"two_layers_{fig}_") and present(c.name)
@@ -375,6 +382,8 @@ def main(argv=None, examples=None):
     parser.add_argument("--np", type=int, default=1, help="MPI ranks per run")
     parser.add_argument("--only", default=",".join(GROUPS), help="groups: " + ",".join(GROUPS))
     parser.add_argument("--no-figures", action="store_true")
+    parser.add_argument("--report", action="store_true",
+                        help="run nothing: the table and figures of the runs already in --out")
     args = parser.parse_args(argv)
     groups = args.only.split(",")
     unknown = [g for g in groups if g not in GROUPS]
@@ -386,7 +395,7 @@ def main(argv=None, examples=None):
     os.makedirs(out, exist_ok=True)
     results_file = os.path.join(out, "results.json")
     results = json.load(open(results_file)) if os.path.exists(results_file) else {}
-    for index, case in enumerate(CASES_RUN, 1):
+    for index, case in enumerate([] if args.report else CASES_RUN, 1):
         seconds, error = run_case(case, examples, out, args.np, index, len(CASES_RUN))
         results[case.name] = {"variables": case.variables, "seconds": seconds, "error": error,
                               "ranks": args.np,
