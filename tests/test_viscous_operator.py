@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import reference
-from conftest import energy_rate, per_atom, periodic_lattice
+from conftest import energy_rate, lattice_commands, per_atom, periodic_lattice
 
 
 def sine_shear(lmp, n, *, nu=0.1, amplitude=0.1, translation=0.0, pair_options="",
@@ -295,3 +295,38 @@ def test_single_sum_is_galilean_invariant():
     # measured: acceleration 1.3e-14, heating 1.9e-14 relative to their maxima
     assert np.abs(a1 - a0).max() / np.abs(a0).max() < 1e-12
     assert np.abs(h1 - h0).max() / np.abs(h0).max() < 1e-12
+
+
+@pytest.mark.parametrize("style, options", [("double-sum", "viscosity harmonic zigzag 0.3 volume point"),
+                                            ("single-sum", "viscosity smoothed")])
+def test_repeated_pair_style_line_starts_from_the_defaults(style, options):
+    """`pair_style X options` then `pair_style X` is X with its defaults, as LAMMPS styles do:
+    the same accelerations, to the last bit, as a fresh `pair_style X`."""
+    from lammps import lammps
+    results = []
+    for repeat in (False, True):
+        instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+        if repeat:
+            instance.commands_string(lattice_commands(24, margin=1.3))
+            instance.command(f"pair_style sph/viscous/{style} {options}")
+            instance.command("pair_coeff * * 0.1")
+            instance.commands_string(f"""
+                displace_atoms all random {0.15 / 24} {0.15 / 24} 0 9127 units box
+                variable vx atom 0.1*sin(2*PI*y)
+                velocity all set v_vx 0 0 units box
+                pair_style sph/viscous/{style}
+                pair_coeff * * 0.1
+                run 0
+            """)
+        else:
+            instance.commands_string(lattice_commands(24, margin=1.3) + f"""
+                displace_atoms all random {0.15 / 24} {0.15 / 24} 0 9127 units box
+                variable vx atom 0.1*sin(2*PI*y)
+                velocity all set v_vx 0 0 units box
+                pair_style sph/viscous/{style}
+                pair_coeff * * 0.1
+                run 0
+            """)
+        results.append(per_atom(instance, "f"))
+        instance.close()
+    assert np.array_equal(results[0], results[1])

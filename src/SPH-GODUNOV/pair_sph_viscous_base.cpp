@@ -35,6 +35,13 @@ PairSPHViscousBase::~PairSPHViscousBase()
   memory->destroy(eta_);
 }
 
+void PairSPHViscousBase::reset_viscosity_settings()
+{
+  dynamic_ = DynamicViscosity::Local;
+  nu_variable_.clear();
+  nu_variable_index_ = -1;
+}
+
 bool PairSPHViscousBase::parse_viscosity_keyword(const std::string &key, const std::string &value)
 {
   if (key == "viscosity") {

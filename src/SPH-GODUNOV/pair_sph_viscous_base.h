@@ -35,6 +35,8 @@ class PairSPHViscousBase : public PairSPHBase {
   DynamicViscosity dynamic_;
   double *eta_;    // dynamic viscosity of owned and ghost atoms
 
+  /// the defaults, at the start of every settings() (a repeated pair_style line starts afresh)
+  void reset_viscosity_settings();
   /// parses `viscosity local|smoothed|harmonic` and `nu v_name`; false for other keys
   bool parse_viscosity_keyword(const std::string &key, const std::string &value);
   /// nu and eta of every owned and ghost atom; reports min h^2/nu to the hub

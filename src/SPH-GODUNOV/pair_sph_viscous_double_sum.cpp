@@ -44,6 +44,11 @@ PairSPHViscousDoubleSum::~PairSPHViscousDoubleSum()
 
 void PairSPHViscousDoubleSum::settings(int narg, char **arg)
 {
+  reset_viscosity_settings();
+  gradient_form_ = static_cast<int>(FixSPHGodunov::GradientForm::Symmetric);
+  volume_ = VolumeInterpolation::Linear;
+  trace_3d_ = 1;
+  zigzag_ = 0.0;
   int iarg = 0;
   while (iarg < narg) {
     const std::string key = arg[iarg];

@@ -25,6 +25,7 @@ PairSPHViscousSingleSum::PairSPHViscousSingleSum(LAMMPS *lmp) :
 
 void PairSPHViscousSingleSum::settings(int narg, char **arg)
 {
+  reset_viscosity_settings();
   for (int iarg = 0; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
     if (iarg + 2 > narg)
