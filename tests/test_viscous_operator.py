@@ -303,30 +303,18 @@ def test_repeated_pair_style_line_starts_from_the_defaults(style, options):
     """`pair_style X options` then `pair_style X` is X with its defaults, as LAMMPS styles do:
     the same accelerations, to the last bit, as a fresh `pair_style X`."""
     from lammps import lammps
+    fresh_style = f"""
+        displace_atoms all random {0.15 / 24} {0.15 / 24} 0 9127 units box
+        variable vx atom 0.1*sin(2*PI*y)
+        velocity all set v_vx 0 0 units box
+        pair_style sph/viscous/{style}
+        pair_coeff * * 0.1
+        run 0
+    """
     results = []
-    for repeat in (False, True):
+    for earlier in ("", f"pair_style sph/viscous/{style} {options}\npair_coeff * * 0.1\n"):
         instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
-        if repeat:
-            instance.commands_string(lattice_commands(24, margin=1.3))
-            instance.command(f"pair_style sph/viscous/{style} {options}")
-            instance.command("pair_coeff * * 0.1")
-            instance.commands_string(f"""
-                displace_atoms all random {0.15 / 24} {0.15 / 24} 0 9127 units box
-                variable vx atom 0.1*sin(2*PI*y)
-                velocity all set v_vx 0 0 units box
-                pair_style sph/viscous/{style}
-                pair_coeff * * 0.1
-                run 0
-            """)
-        else:
-            instance.commands_string(lattice_commands(24, margin=1.3) + f"""
-                displace_atoms all random {0.15 / 24} {0.15 / 24} 0 9127 units box
-                variable vx atom 0.1*sin(2*PI*y)
-                velocity all set v_vx 0 0 units box
-                pair_style sph/viscous/{style}
-                pair_coeff * * 0.1
-                run 0
-            """)
+        instance.commands_string(lattice_commands(24, margin=1.3) + earlier + fresh_style)
         results.append(per_atom(instance, "f"))
         instance.close()
     assert np.array_equal(results[0], results[1])

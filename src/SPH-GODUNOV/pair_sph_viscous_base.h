@@ -11,6 +11,7 @@
 #define LMP_PAIR_SPH_VISCOUS_BASE_H
 
 #include "pair_sph_base.h"
+#include "sph_viscous_stress.h"
 
 #include <string>
 
@@ -51,8 +52,7 @@ class PairSPHViscousBase : public PairSPHBase {
   PairViscosity pair_viscosity(int i, int j) const
   {
     if (dynamic_ != DynamicViscosity::Harmonic) return {eta_[i], eta_[j]};
-    const double sum = eta_[i] + eta_[j];
-    const double mean = sum > 0.0 ? 2.0 * eta_[i] * eta_[j] / sum : 0.0;
+    const double mean = SPHGodunov::harmonic_mean(eta_[i], eta_[j]);
     return {mean, mean};
   }
 

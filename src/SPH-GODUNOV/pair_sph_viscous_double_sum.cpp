@@ -180,7 +180,8 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
       const double cj = eta.at_j * vol.at_hj * fj;
       // zigzag c: the share c of the single-sum operator, which damps the odd-even mode
       const double single_sum =
-          BLEND ? zigzag_ * (eta.at_i + eta.at_j) / (rho[i] * rho[j]) * 0.5 * (fi + fj) : 0.0;
+          BLEND ? zigzag_ * SPHGodunov::single_sum_coefficient(eta.at_i, eta.at_j, rho[i], rho[j], fi, fj)
+                : 0.0;
       const double *sigma_j = sigma_[j];
       const double mj = hub_->particle_mass(j);
       double bracket[3], vstar_dot = 0.0;

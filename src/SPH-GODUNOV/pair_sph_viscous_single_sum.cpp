@@ -5,6 +5,7 @@
 
 #include "fix_sph_godunov.h"
 #include "sph_kernel.h"
+#include "sph_viscous_stress.h"
 
 #include "atom.h"
 #include "domain.h"
@@ -75,8 +76,8 @@ template <class Kernel> void PairSPHViscousSingleSum::add_viscous_forces(const K
     for (int k = 0; k < nneigh; k++) {
       const int j = work_index_[k];
       const auto eta = pair_viscosity(i, j);
-      const double coefficient =
-          (eta.at_i + eta.at_j) / (rho[i] * rho[j]) * 0.5 * (work_fi_[k] + work_fj_[k]);
+      const double coefficient = SPHGodunov::single_sum_coefficient(
+          eta.at_i, eta.at_j, rho[i], rho[j], work_fi_[k], work_fj_[k]);
       if (coefficient == 0.0) continue;
       const double mj = hub_->particle_mass(j);
       double term[3], vstar_dot = 0.0;

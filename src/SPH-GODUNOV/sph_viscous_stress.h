@@ -1,5 +1,6 @@
 /* -*- c++ -*- -------------------------------------------------------------
-   SPH-GODUNOV: the shear-stress tensor of the paper, eq. (10). Depends on Eigen only.
+   SPH-GODUNOV: the shear-stress tensor of the paper, eq. (10), and the pair
+   coefficients of the viscous operators. Depends on Eigen only.
    Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
@@ -25,6 +26,23 @@ inline Eigen::Matrix3d shear_stress(const Eigen::Matrix3d &velocity_gradient, do
   const double div = velocity_gradient.trace();
   for (int a = 0; a < dim; ++a) sigma(a, a) -= trace_fac * div;
   return sigma;
+}
+
+/// The pairwise harmonic mean 2 a b / (a + b) of two dynamic viscosities, 0 when both are 0
+/// (`viscosity harmonic`, docs/theory.md section 3).
+inline double harmonic_mean(double a, double b)
+{
+  const double sum = a + b;
+  return sum > 0.0 ? 2.0 * a * b / sum : 0.0;
+}
+
+/// The single sum's pair coefficient C_ij = (eta_i + eta_j)/(rho_i rho_j) (F_i + F_j)/2, with
+/// grad_i W = F (x_i - x_j): a_i += m_j C_ij (v_i - v_j) is nu Laplacian v (Morris, Fox & Zhu
+/// 1997; docs/theory.md section 3). Symmetric in i and j, and <= 0 since F <= 0.
+inline double single_sum_coefficient(double eta_i, double eta_j, double rho_i, double rho_j,
+                                     double f_i, double f_j)
+{
+  return (eta_i + eta_j) / (rho_i * rho_j) * 0.5 * (f_i + f_j);
 }
 
 }    // namespace SPHGodunov

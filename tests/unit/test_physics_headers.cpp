@@ -312,6 +312,14 @@ int main()
   check_below("sigma 2d plane flow of a 3d fluid", s2p(0, 0) - (0.6 - 2.0 / 3.0 * 0.2), 1e-15);
   check_below("sigma of a pure shear", shear_stress(Eigen::Matrix3d::Zero(), 2.0 / 3.0, 3).norm(), 1e-300);
 
+  // the viscous pair coefficients: harmonic mean (series resistance), single-sum coefficient
+  check_below("harmonic mean of 1 and 4", harmonic_mean(1.0, 4.0) - 1.6, 1e-15);
+  check_below("harmonic mean of equal values", harmonic_mean(0.3, 0.3) - 0.3, 1e-15);
+  check(harmonic_mean(0.0, 0.0) == 0.0 && harmonic_mean(0.0, 2.0) == 0.0, "harmonic mean of zero", 0.0, 0.0);
+  const double c_ij = single_sum_coefficient(0.2, 0.8, 1.0, 4.0, -3.0, -5.0);
+  check_below("single-sum coefficient", c_ij - (1.0 / 4.0 * -4.0), 1e-15);
+  check(c_ij == single_sum_coefficient(0.8, 0.2, 4.0, 1.0, -5.0, -3.0), "single-sum symmetric", c_ij, 0.0);
+
   riemann_tests();
   limiter_tests();
 
