@@ -23,8 +23,8 @@ from .analytic import (counter_moving_velocity, couette_velocity, two_layer_time
 from .couette import profiles
 
 V0 = 0.1
-GROUPS = ("couette", "high_re", "re_sweep", "two_layers", "density_contrast",
-          "numerical_viscosity")
+GROUPS = ("couette", "high_re", "re_sweep", "re_sweep_hydro", "two_layers",
+          "density_contrast", "numerical_viscosity")
 
 
 @dataclasses.dataclass
@@ -74,8 +74,11 @@ def cases(fast=False):
         out.append(Case(f"high_re_{viscous}", "high_re", "high_re/in.high_re",
                         dict(n=n_high, viscous=viscous), [0.01, 0.03] if fast else
                         [0.01, 0.03, 0.07, 0.15, 0.2, 0.5], plates(1e-3, counter=True)))
-    hydro_times = [0.01] if fast else [0.01, 0.03, 0.07, 0.15, 0.2]
+    # with hydrodynamics the CFL step is 13 times shorter than the viscous one: the paper's
+    # scheme (double sum, order 2) runs to 0.5 t_nu for Fig. 4, the others to 0.2 t_nu
     for viscous, order in (("double-sum", 2), ("double-sum", 1), ("single-sum", 2)):
+        hydro_times = [0.01] if fast else [0.01, 0.03, 0.07, 0.15, 0.2] + (
+            [0.5] if (viscous, order) == ("double-sum", 2) else [])
         out.append(Case(f"high_re_{viscous}_hydro_order{order}", "high_re", "high_re/in.high_re",
                         dict(n=n_high, viscous=viscous, hydro="yes", order=order), hydro_times,
                         plates(1e-3, counter=True)))
@@ -87,6 +90,15 @@ def cases(fast=False):
         for nu in ([1e-2, 1e-3] if fast else [1e-2, 3e-3, 1e-3, 3e-4, 1e-4]):
             out.append(Case(f"re_sweep_{viscous}_nu{nu:g}", "re_sweep", "high_re/in.high_re",
                             dict(n=n_high, nu=nu, viscous=viscous), [0.03] if fast else [0.2, 0.5],
+                            plates(nu, counter=True)))
+    # Re sweep with hydrodynamics, GSPH orders 1 and 2: the CFL step makes the cost grow as
+    # 1/nu, so the sweep runs at half the resolution of the viscosity-only one
+    for order in (1, 2):
+        for nu in ([1e-2] if fast else [1e-2, 3e-3, 1e-3, 3e-4]):
+            out.append(Case(f"re_sweep_hydro_order{order}_nu{nu:g}", "re_sweep_hydro",
+                            "high_re/in.high_re",
+                            dict(n=n_high // 2, nu=nu, viscous="double-sum", hydro="yes",
+                                 order=order), [0.01] if fast else [0.1, 0.2],
                             plates(nu, counter=True)))
     # Two layers, Figs. 5-6
     n_layers = 16 if fast else 64
@@ -381,6 +393,8 @@ def main(argv=None, examples=None):
     parser.add_argument("--fast", action="store_true", help="reduced resolution (minutes)")
     parser.add_argument("--np", type=int, default=1, help="MPI ranks per run")
     parser.add_argument("--only", default=",".join(GROUPS), help="groups: " + ",".join(GROUPS))
+    parser.add_argument("--cases", default="",
+                        help="comma-separated run names: run only these of the chosen groups")
     parser.add_argument("--no-figures", action="store_true")
     parser.add_argument("--report", action="store_true",
                         help="run nothing: the table and figures of the runs already in --out")
@@ -391,6 +405,12 @@ def main(argv=None, examples=None):
         parser.error(f"--only: unknown group(s) {', '.join(unknown)}; use {', '.join(GROUPS)}")
     examples = examples or os.path.join(os.getcwd(), "examples")
     CASES_RUN[:] = [c for g in groups for c in cases(args.fast) if c.group == g]
+    if args.cases:
+        names = args.cases.split(",")
+        missing = [n for n in names if n not in {c.name for c in CASES_RUN}]
+        if missing:
+            parser.error(f"--cases: no run named {', '.join(missing)} in the groups {args.only}")
+        CASES_RUN[:] = [c for c in CASES_RUN if c.name in names]
     out = os.path.abspath(args.out)
     os.makedirs(out, exist_ok=True)
     results_file = os.path.join(out, "results.json")
