@@ -67,3 +67,50 @@ def couette_startup(y, t0, nu, v0=0.1, L=1.0):
 def viscous_time(nu, L=1.0):
     """t_nu = L^2 / nu, eq. (28)."""
     return L * L / nu
+
+
+def kepler_orbit(t, a, e, gm=1.0):
+    """The two-body orbit of a test particle about a fixed mass GM that starts at periapsis on
+    the +x axis moving in +y: semi-major axis a, eccentricity e < 1. Kepler's equation
+    E - e sin E = n t (n = sqrt(GM/a^3)) by Newton's method; returns (x, y, vx, vy)."""
+    t = np.asarray(t, dtype=float)
+    mean_motion = np.sqrt(gm / a ** 3)
+    mean_anomaly = mean_motion * t
+    anomaly = mean_anomaly + e * np.sin(mean_anomaly)
+    for _ in range(50):
+        anomaly = anomaly - ((anomaly - e * np.sin(anomaly) - mean_anomaly)
+                             / (1.0 - e * np.cos(anomaly)))
+    cos_e, sin_e = np.cos(anomaly), np.sin(anomaly)
+    root = np.sqrt(1.0 - e * e)
+    rate = a * mean_motion / (1.0 - e * cos_e)
+    return a * (cos_e - e), a * root * sin_e, -rate * sin_e, rate * root * cos_e
+
+
+def kepler_period(a, gm=1.0):
+    """2 pi sqrt(a^3/GM)."""
+    return 2.0 * np.pi * np.sqrt(a ** 3 / gm)
+
+
+def ring_surface_density(x, tau, mass=1.0, r0=1.0):
+    """The spreading viscous ring of Lynden-Bell & Pringle (1974), eq. (42):
+    Sigma = m/(pi r0^2) tau^-1 x^(-1/4) exp(-(1 + x^2)/tau) I_{1/4}(2x/tau), x = r/r0,
+    tau = 12 nu t/r0^2 (eq. 40); written with the scaled Bessel function
+    ive(k, z) = exp(-z) I_k(z), so that it holds for any z."""
+    from scipy.special import ive
+    x = np.asarray(x, dtype=float)
+    z = 2.0 * x / tau
+    return mass / (np.pi * r0 ** 2) * np.exp(-((1.0 - x) ** 2) / tau) * ive(0.25, z) / (
+        tau * x ** 0.25)
+
+
+def ring_radial_velocity(x, tau, nu, r0=1.0):
+    """Eq. (43): v_r = 6 nu/(tau r0) [x - I_{-3/4}(z)/I_{1/4}(z)], z = 2x/tau."""
+    from scipy.special import ive
+    x = np.asarray(x, dtype=float)
+    z = 2.0 * x / tau
+    return 6.0 * nu / (tau * r0) * (x - ive(-0.75, z) / ive(0.25, z))
+
+
+def ring_time(tau, nu, r0=1.0):
+    """The time t of the dimensionless tau = 12 nu t/r0^2 (eq. 40)."""
+    return tau * r0 ** 2 / (12.0 * nu)

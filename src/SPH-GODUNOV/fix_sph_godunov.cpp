@@ -42,7 +42,7 @@ static constexpr int GRADIENT_COMPONENTS = 9;
 
 FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kernel_(KernelKind::Gaussian), cutoff_(0.0), eta_(1.0),
-    mutual_factor_(std::sqrt(2.0)), htol_(1.0e-6), hiter_max_(50), frozen_groupbit_(0),
+    mutual_factor_(std::sqrt(2.0)), htol_(1.0e-6), hiter_max_(50), frozen_groupbit_(0), hcap_(false),
     index_rho_(-1), index_u_(-1), index_h_(-1), sph_force_(nullptr), energy_rate_(nullptr),
     velocity_gradient_(nullptr), density_gradient_(nullptr), pressure_gradient_(nullptr),
     pressure_(nullptr), sound_speed_(nullptr), gradient_requested_(false),
@@ -52,7 +52,7 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     nmax_density_gradient_(0), nmax_pressure_gradient_(0), nmax_hydro_(0),
     comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), viscous_scale_local_(0.0),
     signal_scale_local_(0.0), last_iterations_(0), last_passes_(0), last_iterated_(0),
-    centring_dt_(0.0)
+    last_capped_(0), centring_dt_(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sph_godunov);
   if (igroup != 0) error->all(FLERR, "Fix sph/godunov must use group all, not {}", arg[1]);
@@ -84,6 +84,8 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "hiter") {
       hiter_max_ = utils::inumeric(FLERR, value, false, lmp);
       if (hiter_max_ < 1) error->all(FLERR, "Fix sph/godunov hiter must be >= 1, not {}", value);
+    } else if (key == "hcap") {
+      hcap_ = utils::logical(FLERR, value, false, lmp);
     } else {
       error->all(FLERR, "Unknown fix sph/godunov keyword: {}", key);
     }
@@ -112,7 +114,7 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
                    1.4 * self_only_eta);
 
   vector_flag = 1;
-  size_vector = 3;
+  size_vector = 4;
   global_freq = 1;
   extvector = 0;
   peratom_flag = 1;
@@ -283,10 +285,12 @@ void FixSPHGodunov::collect_requests()
 
   frozen_groupbit_ = 0;
   planner_ = nullptr;
+  limiters_.clear();
   for (Fix *fix : modify->get_fix_list()) {
     int dim = 0;
     auto frozen = static_cast<int *>(fix->extract("sph_godunov_frozen_state", dim));
     if (frozen && *frozen) frozen_groupbit_ |= fix->groupbit;
+    if (auto limiter = dynamic_cast<StepLimiter *>(fix)) limiters_.push_back(limiter);
     if (auto planner = dynamic_cast<StepPlanner *>(fix)) {
       if (!planner_) planner_ = planner;
     } else if (fix->time_integrate && !utils::strmatch(fix->style, "^sph/godunov/") &&
@@ -328,9 +332,7 @@ void FixSPHGodunov::plan_first_step()
   for (int i = 0; i < nall; ++i)
     for (int a = 0; a < 3; ++a) saved_force[3 * i + a] = atom->f[i][a];
   force->pair->compute(0, 0);
-  double viscous, signal;
-  stability_scales(viscous, signal);
-  centring_dt_ = planner_->planned_step(viscous, signal);
+  centring_dt_ = planner_->planned_step(stability_scales());
   for (int i = 0; i < nall; ++i)
     for (int a = 0; a < 3; ++a) atom->f[i][a] = saved_force[3 * i + a];
   clear_pair_outputs();
@@ -483,7 +485,7 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
   int *numneigh = list_->numneigh;
   int **firstneigh = list_->firstneigh;
   last_iterations_ = 0;
-  bigint passes = 0, iterated = 0;
+  bigint passes = 0, iterated = 0, capped = 0;
 
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
@@ -547,12 +549,18 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
       rr = density_at(hh);
     }
 
+    // with hcap, an atom whose h would outgrow the cutoff keeps h = hmax and the sum there
+    bool at_cap = false;
     if (!converged) {
       // bisection on f(h) = eta (m/rho(h))^(1/d) - h, which is > 0 for small h (eta is above
       // the self-only limit of the constructor)
       double lo = 1.0e-3 * hmax, hi = hmax;
       const double h_needed = target(density_at(hi));
-      if (h_needed > hi) stop_on_smoothing_length<Kernel>(i, h_needed, ninside);
+      if (h_needed > hi) {
+        if (!hcap_) stop_on_smoothing_length<Kernel>(i, h_needed, ninside);
+        at_cap = true;
+        lo = hi;
+      }
       for (int k = 0; k < 200 && hi - lo > htol_ * hi; ++k) {
         const double mid = 0.5 * (lo + hi);
         if (target(density_at(mid)) > mid)
@@ -566,9 +574,13 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
     }
 
     if (hh >= hmax && target(rr) > hmax * (1.0 + htol_)) {
-      gather(hmax);
-      stop_on_smoothing_length<Kernel>(i, target(rr), ninside);
+      if (!hcap_) {
+        gather(hmax);
+        stop_on_smoothing_length<Kernel>(i, target(rr), ninside);
+      }
+      at_cap = true;
     }
+    capped += at_cap;
     rho[i] = rr;
     h[i] = hh;
     last_iterations_ = std::max(last_iterations_, iter);
@@ -577,6 +589,7 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
   }
   last_passes_ = passes;
   last_iterated_ = iterated;
+  last_capped_ = capped;
 }
 
 /* ----------------------------------------------------------------------
@@ -737,12 +750,14 @@ void FixSPHGodunov::report_signal_timescale(double h_over_vsig)
   signal_scale_local_ = std::min(signal_scale_local_, h_over_vsig);
 }
 
-void FixSPHGodunov::stability_scales(double &viscous, double &signal) const
+FixSPHGodunov::StabilityScales FixSPHGodunov::stability_scales() const
 {
-  double local[2] = {viscous_scale_local_, signal_scale_local_}, global[2];
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, world);
-  viscous = global[0];
-  signal = global[1];
+  double local[3] = {viscous_scale_local_, signal_scale_local_,
+                     std::numeric_limits<double>::infinity()};
+  for (StepLimiter *limiter : limiters_) local[2] = std::min(local[2], limiter->local_step_limit());
+  double global[3];
+  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MIN, world);
+  return {global[0], global[1], global[2]};
 }
 
 double FixSPHGodunov::centring_timestep() const
@@ -753,7 +768,8 @@ double FixSPHGodunov::centring_timestep() const
 /* ----------------------------------------------------------------------
    [1] total internal energy sum m u, [2] most smoothing-length passes of an
    atom in the last step, [3] passes per atom in the last step (atoms that
-   keep their state not counted)
+   keep their state not counted), [4] atoms held at the largest smoothing
+   length the cutoff allows (hcap yes) in the last step
 ------------------------------------------------------------------------- */
 
 double FixSPHGodunov::compute_vector(int n)
@@ -769,6 +785,11 @@ double FixSPHGodunov::compute_vector(int n)
     bigint local[2] = {last_passes_, last_iterated_}, global[2];
     MPI_Allreduce(local, global, 2, MPI_LMP_BIGINT, MPI_SUM, world);
     return global[1] ? static_cast<double>(global[0]) / global[1] : 0.0;
+  }
+  if (n == 3) {
+    bigint total = 0;
+    MPI_Allreduce(&last_capped_, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    return static_cast<double>(total);
   }
   int most = 0;
   MPI_Allreduce(&last_iterations_, &most, 1, MPI_INT, MPI_MAX, world);

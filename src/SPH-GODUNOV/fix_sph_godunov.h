@@ -59,13 +59,31 @@ class FixSPHGodunov : public Fix {
     ~Client() = default;
   };
 
+  /// a fix whose effect limits the step (central gravity: dt <= C sqrt(h/|a|)); the hub finds
+  /// every one at init, so that a new effect adds its limit without touching the integrator
+  class StepLimiter {
+   public:
+    /// the longest stable step for the owned atoms of this rank (infinity: no limit)
+    virtual double local_step_limit() = 0;
+
+   protected:
+    ~StepLimiter() = default;
+  };
+
+  /// the global stability scales of one force evaluation
+  struct StabilityScales {
+    double viscous;    // min h^2/nu of the viscous pair styles
+    double signal;     // min h/v_sig of the hydrodynamic ones
+    double effects;    // min of the StepLimiter fixes' limits (already a time)
+  };
+
   /// the integrator, as the hub sees it: the step that time-centred states look ahead with
   class StepPlanner {
    public:
     /// length of the last step taken, 0 before the first one
     virtual double last_step() const = 0;
-    /// the step it takes next, given the global stability scales (min h^2/nu, min h/v_sig)
-    virtual double planned_step(double viscous_scale, double signal_scale) const = 0;
+    /// the step it takes next, given the global stability scales
+    virtual double planned_step(const StabilityScales &) const = 0;
 
    protected:
     ~StepPlanner() = default;
@@ -133,8 +151,9 @@ class FixSPHGodunov : public Fix {
   /// the pair styles report their stability scales while they compute (min h^2/nu, min h/v_sig)
   void report_viscous_timescale(double h2_over_nu);
   void report_signal_timescale(double h_over_vsig);
-  /// global minima of the scales reported during the last force evaluation
-  void stability_scales(double &viscous, double &signal) const;
+  /// global minima of the scales reported during the last force evaluation, and of the
+  /// StepLimiter fixes' limits at the current positions (one allreduce)
+  StabilityScales stability_scales() const;
 
   /// the step length that time-centred (second-order) states look ahead with: the length of
   /// the last step the integrator took, the step it plans for its first one, or update->dt
@@ -152,6 +171,7 @@ class FixSPHGodunov : public Fix {
   double htol_;            // relative tolerance of the smoothing-length iteration
   int hiter_max_;          // iteration cap
   int frozen_groupbit_;    // atoms that keep the rho and h they were given (blocks)
+  bool hcap_;              // hold h at the cutoff's largest instead of stopping (hcap yes)
 
   int index_rho_, index_u_, index_h_;
 
@@ -164,6 +184,7 @@ class FixSPHGodunov : public Fix {
   GradientForm gradient_form_;
   PressureSource *pressure_source_;
   StepPlanner *planner_;
+  std::vector<StepLimiter *> limiters_;
   int nmax_, nmax_velocity_gradient_, nmax_density_gradient_, nmax_pressure_gradient_;
   int nmax_hydro_;
   CommStage comm_stage_;
@@ -172,6 +193,7 @@ class FixSPHGodunov : public Fix {
   double viscous_scale_local_, signal_scale_local_;
   int last_iterations_;          // most smoothing-length passes of an atom in the last step
   bigint last_passes_, last_iterated_;    // passes and atoms iterated in the last step (local)
+  bigint last_capped_;           // atoms held at the largest h in the last step (local)
   double centring_dt_;           // 0 until the integrator plans or takes a step
   // per-atom neighbour buffers of the kernel sums (squared distances, masses, kernel values)
   std::vector<double> work_rsq_, work_mass_, work_kernel_;

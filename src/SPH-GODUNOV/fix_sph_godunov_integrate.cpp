@@ -15,6 +15,7 @@
 #include "timer.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -31,7 +32,8 @@ static constexpr double VISCOUS_STABLE = 3.0;
 
 FixSPHGodunovIntegrate::FixSPHGodunovIntegrate(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), hub_(nullptr), cvisc_(0.125), ccfl_(0.3), dtmax_(NO_LIMIT), adapt_(true), until_(NO_LIMIT),
-    dt_viscous_(NO_LIMIT), dt_signal_(NO_LIMIT), last_dt_(0.0), run_start_wall_(0.0),
+    dt_viscous_(NO_LIMIT), dt_signal_(NO_LIMIT), dt_effects_(NO_LIMIT), verlet_external_(true),
+    last_dt_(0.0), run_start_wall_(0.0),
     run_start_time_(0.0)
 {
   int iarg = 3;
@@ -54,6 +56,11 @@ FixSPHGodunovIntegrate::FixSPHGodunovIntegrate(LAMMPS *lmp, int narg, char **arg
       until_ = utils::numeric(FLERR, value, false, lmp);
     } else if (key == "adapt") {
       adapt_ = utils::logical(FLERR, value, false, lmp);
+    } else if (key == "external") {
+      if (strcmp(value, "verlet") != 0 && strcmp(value, "euler") != 0)
+        error->all(FLERR, "Fix sph/godunov/integrate external must be verlet or euler, not {}",
+                   value);
+      verlet_external_ = strcmp(value, "verlet") == 0;
     } else {
       error->all(FLERR, "Unknown fix sph/godunov/integrate keyword: {}", key);
     }
@@ -62,14 +69,14 @@ FixSPHGodunovIntegrate::FixSPHGodunovIntegrate(LAMMPS *lmp, int narg, char **arg
   time_integrate = 1;
   restart_global = 1;
   vector_flag = 1;
-  size_vector = 5;
+  size_vector = 6;
   global_freq = 1;
   extvector = 0;
 }
 
 int FixSPHGodunovIntegrate::setmask()
 {
-  return INITIAL_INTEGRATE | END_OF_STEP;
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -106,7 +113,10 @@ void FixSPHGodunovIntegrate::setup(int)
    with a = (f_sph + f_other)/m and de/dt at x^n: xdot* = v + dt/2 a;
    x += dt xdot*; v += dt a; u += dt (de/dt - xdot* . a_sph). The kinetic
    energy changes by dt xdot* . a, so KE + U changes by dt de/dt (zero summed
-   over the pairs) plus dt xdot* . a_other, the work of the other forces
+   over the pairs) plus dt xdot* . a_other, the work of the other forces.
+   external verlet: v takes only dt/2 a_other(x^n) here and dt/2 a_other(x^n+1)
+   in final_integrate (velocity Verlet for the other forces; x is unchanged).
+   With the SPH forces alone a_other is exactly 0 and both forms agree bit for bit.
 ------------------------------------------------------------------------- */
 
 void FixSPHGodunovIntegrate::initial_integrate(int)
@@ -120,6 +130,7 @@ void FixSPHGodunovIntegrate::initial_integrate(int)
   const double *dedt = hub_->energy_rate();
   const double dt = update->dt;
   const bool evolve_u = hub_->evolves_internal_energy();
+  const double other_kick = verlet_external_ ? 0.5 : 1.0;
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -127,15 +138,32 @@ void FixSPHGodunovIntegrate::initial_integrate(int)
     double xdot_dot_asph = 0.0;
     for (int a = 0; a < 3; a++) {
       const double accel = f[i][a] * inv_mass;
+      const double accel_sph = f_sph[i][a] * inv_mass;
       const double xdot = v[i][a] + 0.5 * dt * accel;
       x[i][a] += dt * xdot;
-      v[i][a] += dt * accel;
-      xdot_dot_asph += xdot * f_sph[i][a] * inv_mass;
+      v[i][a] += dt * (accel_sph + other_kick * (accel - accel_sph));
+      xdot_dot_asph += xdot * accel_sph;
     }
     if (evolve_u) u[i] += dt * (dedt[i] - xdot_dot_asph);
   }
   last_dt_ = dt;
   hub_->set_centring_timestep(dt);
+}
+
+/// external verlet: the second half kick of the other forces, from x^n+1
+void FixSPHGodunovIntegrate::final_integrate()
+{
+  if (!verlet_external_) return;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **f_sph = hub_->sph_force();
+  int *mask = atom->mask;
+  const double half_dt = 0.5 * update->dt;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double scale = half_dt / hub_->particle_mass(i);
+    for (int a = 0; a < 3; a++) v[i][a] += scale * (f[i][a] - f_sph[i][a]);
+  }
 }
 
 void FixSPHGodunovIntegrate::end_of_step()
@@ -167,15 +195,17 @@ void FixSPHGodunovIntegrate::post_run()
 }
 
 /* ----------------------------------------------------------------------
-   dt = min(cvisc min h^2/nu, ccfl min h/v_sig, dtmax) (update->dt without
+   dt = min(cvisc min h^2/nu, ccfl min h/v_sig, the limits of the fixes that
+   limit the step, dtmax) (update->dt without
    adapt or without any limit), shortened to land on the until time
 ------------------------------------------------------------------------- */
 
-double FixSPHGodunovIntegrate::planned_step(double viscous_scale, double signal_scale) const
+double FixSPHGodunovIntegrate::planned_step(const FixSPHGodunov::StabilityScales &scales) const
 {
   double dt = update->dt;
   if (adapt_) {
-    const double limit = std::min(std::min(cvisc_ * viscous_scale, ccfl_ * signal_scale), dtmax_);
+    const double limit = std::min({cvisc_ * scales.viscous, ccfl_ * scales.signal, scales.effects,
+                                   dtmax_});
     if (std::isfinite(limit)) dt = limit;
   }
   if (std::isfinite(until_)) {
@@ -197,10 +227,10 @@ double FixSPHGodunovIntegrate::current_time() const
 
 void FixSPHGodunovIntegrate::set_timestep()
 {
-  double viscous, signal;
-  hub_->stability_scales(viscous, signal);
-  dt_viscous_ = cvisc_ * viscous;
-  dt_signal_ = ccfl_ * signal;
+  const FixSPHGodunov::StabilityScales scales = hub_->stability_scales();
+  dt_viscous_ = cvisc_ * scales.viscous;
+  dt_signal_ = ccfl_ * scales.signal;
+  dt_effects_ = scales.effects;
   if (std::isfinite(until_)) {
     const double now = current_time();
     const double remaining = until_ - now;
@@ -213,7 +243,7 @@ void FixSPHGodunovIntegrate::set_timestep()
       return;
     }
   }
-  const double dt = planned_step(viscous, signal);
+  const double dt = planned_step(scales);
   if (dt == update->dt) return;
 
   update->update_time();
@@ -227,12 +257,14 @@ void FixSPHGodunovIntegrate::set_timestep()
 /* ----------------------------------------------------------------------
    [1] dt, [2] viscous limit, [3] signal (CFL) limit (a limit with no source
    is 0), [4] wall seconds since the run began, [5] wall seconds still to go
-   to the until time at the pace so far (0 without until or before a step);
-   the wall times are rank 0's on every rank
+   to the until time at the pace so far (0 without until or before a step),
+   [6] the limit of the fixes that limit the step (central gravity), 0 without
+   any; the wall times are rank 0's on every rank
 ------------------------------------------------------------------------- */
 
 double FixSPHGodunovIntegrate::compute_vector(int n)
 {
+  if (n == 5) return std::isfinite(dt_effects_) ? dt_effects_ : 0.0;
   if (n >= 3) {
     double wall = platform::walltime() - run_start_wall_;
     MPI_Bcast(&wall, 1, MPI_DOUBLE, 0, world);

@@ -6,6 +6,7 @@
 
 #include "fix_sph_godunov.h"
 #include "fix_sph_godunov_block.h"
+#include "fix_sph_godunov_gravity.h"
 #include "fix_sph_godunov_integrate.h"
 #include "pair_godunov_sph.h"
 #include "pair_sph_standard.h"
@@ -59,6 +60,9 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
                  &fix_creator<FixSPHGodunovIntegrate>);
   register_style(register_plugin, lmp, handle, "fix", "sph/godunov/block",
                  "SPH-GODUNOV moving boundary block", nullptr, &fix_creator<FixSPHGodunovBlock>);
+  register_style(register_plugin, lmp, handle, "fix", "sph/godunov/gravity",
+                 "SPH-GODUNOV central point-mass gravity with accretion radius", nullptr,
+                 &fix_creator<FixSPHGodunovGravity>);
   register_style(register_plugin, lmp, handle, "pair", "godunov/sph",
                  "SPH-GODUNOV Godunov SPH hydrodynamics", &pair_creator<PairGodunovSPH>, nullptr);
   register_style(register_plugin, lmp, handle, "pair", "sph/standard",

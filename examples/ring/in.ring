@@ -1,0 +1,77 @@
+# The spreading viscous ring: Cha & Wood, Sec. 5 (Fig. 8; Lynden-Bell & Pringle 1974)
+#   2D, a point mass GM = 1 at the origin, a ring of mass 1 about r0 = 1 that starts as the
+#   analytic solution at tau = 12 nu t/r0^2 = 0.016 (Sigma of eq. 42, v_r of eq. 43) in
+#   Keplerian rotation; a cold isothermal gas (c_s = 0.01, Mach 100 at r0) so that pressure
+#   does not spread it; GSPH hydrodynamics with the shear viscosity of the double sum.
+#   make the particles first (docs/disc.md):
+#     python -m sphgodunov.disc ring --out ring.data --particles 10410 --nu 3e-3 --cs 0.01
+#   usage: lmp -in in.ring [-var nu 3e-3] [-var data ring.data] [-var out out]
+#          [-var viscous double-sum|single-sum|none] [-var hcap 0.06] [-var tauend 0.168]
+
+# ---- parameters (override with -var NAME VALUE) ----
+variable nu      index 3e-3       # kinematic viscosity (the paper: 3e-3 and 5e-3)
+variable data    index ring.data  # the particles, from python -m sphgodunov.disc ring
+variable cs      index 0.01       # isothermal sound speed (make the data with the same --cs)
+variable viscous index double-sum # double-sum (the paper), single-sum, or none (the nu = 0 control)
+variable order   index 2          # GSPH order
+variable hcap    index 0.06       # the largest h the neighbour cutoff covers (99% of the particles
+                                  # at tau = 0.016); the sparse tails beyond it keep h = hcap
+variable accrete index 0.2        # particles inside this radius go to the central mass
+variable eta     index 1.0        # h = eta (m/rho)^(1/2)
+variable tau0    index 0.016      # tau of the initial state
+variable tauend  index 0.168      # run to this tau
+variable out     index out        # folder of the snapshots
+
+variable rc      equal 3.0*sqrt(2.0)*${hcap}   # the mutually smoothed Gaussian's support
+variable tnu     equal 1.0/(12.0*${nu})   # t per unit tau (eq. 40); with viscous none nu
+                                          # still sets the clock of the control run
+
+# ---- particles and the central mass ----
+units           lj
+dimension       2
+boundary        s s p
+atom_style      atomic
+comm_modify     vel yes
+read_data       ${data}
+neighbor        $(0.1*v_hcap) bin
+neigh_modify    every 1 delay 0 check yes
+
+fix             sph all sph/godunov cutoff ${rc} eta ${eta} hcap yes
+# the pair styles of the chosen viscosity (labels: LAMMPS's if compares no strings with '-')
+jump            SELF pair_${viscous}
+label           pair_none
+pair_style      godunov/sph isothermal ${cs} order ${order}
+pair_coeff      * *
+jump            SELF pair_done
+label           pair_double-sum
+label           pair_single-sum
+pair_style      hybrid/overlay godunov/sph isothermal ${cs} order ${order} sph/viscous/${viscous}
+pair_coeff      * * godunov/sph
+pair_coeff      * * sph/viscous/${viscous} ${nu}
+label           pair_done
+fix             star all sph/godunov/gravity 1.0 0 0 0 accrete ${accrete}
+fix_modify      star energy yes
+fix             integrate all sph/godunov/integrate
+
+# ---- output: tau, the step and its limits, the mass, angular momentum and number accreted ----
+variable        tau equal ${tau0}+time/${tnu}
+variable        lz_atom atom mass*(x*vy-y*vx)      # angular momentum about the central mass
+compute         spin all reduce sum v_lz_atom
+variable        lz equal c_spin
+thermo_style    custom step time v_tau dt f_integrate[2] f_integrate[3] f_integrate[6] &
+                atoms pe ke v_lz f_star[1] f_star[7] f_star[9] f_sph[4]
+thermo_modify   norm no lost ignore
+thermo          100
+shell           mkdir ${out}
+
+# ---- the snapshots of Fig. 8: tau = 0.016 (the start), 0.054, 0.168 ----
+variable        tauout index 0.016 0.054 0.168
+label           next_output
+if              "${tauout} > ${tauend}" then "jump SELF done"
+fix             integrate all sph/godunov/integrate until $((v_tauout-v_tau0)*v_tnu)
+run             100000000
+write_dump      all custom ${out}/ring_${tauout}.dump id x y vx vy d_rho d_h &
+                modify sort id format float %.16g
+next            tauout
+jump            SELF next_output
+label           done

@@ -1,0 +1,118 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
+"""Initial conditions of 2D rings and discs about a point mass (docs/disc.md), written as a
+LAMMPS data file for atom_style atomic: equal-mass particles on concentric rings that follow a
+surface density Sigma(r), in Keplerian rotation with the pressure correction of an isothermal
+gas, and an optional radial velocity (the viscous ring's eq. 43).
+
+usage: python -m sphgodunov.disc ring --out ring.data [--particles 10410] [--tau 0.016]
+                                      [--nu 3e-3] [--cs 0.01]
+"""
+
+import argparse
+
+import numpy as np
+
+from .analytic import ring_radial_velocity, ring_surface_density
+
+GOLDEN = 0.5 * (np.sqrt(5.0) - 1.0)
+
+
+def equal_mass_rings(sigma, n_particles, r_min, r_max, samples=200001):
+    """Equal-mass particles on rings that sample sigma(r) between r_min and r_max.
+
+    Each particle has mass m = M/n_particles (M the mass between r_min and r_max). Ring k is an
+    annulus [b_k, b_k+1] holding exactly N_k m, with N_k = round(2 pi r / s) and the local
+    spacing s = sqrt(m / Sigma): so the particles sit about s apart along and across the rings
+    and SPH's h = eta sqrt(m/rho) follows Sigma (the resolution of a Lagrangian method follows
+    the mass). The particles of a ring sit at its mass-weighted mean radius, their phases
+    shifted by the golden ratio from ring to ring so that no radial lines form. The mass left
+    over at the outer edge (less than one ring) is dropped and reported.
+
+    Returns (x, y, m, mass_dropped)."""
+    r = np.linspace(r_min, r_max, samples)
+    density = np.asarray(sigma(r), dtype=float)
+    dm = 2.0 * np.pi * r * density
+    cumulative = np.concatenate([[0.0], np.cumsum(0.5 * (dm[1:] + dm[:-1]) * np.diff(r))])
+    first_moment = np.concatenate([[0.0], np.cumsum(0.5 * (dm[1:] * r[1:] + dm[:-1] * r[:-1])
+                                                    * np.diff(r))])
+    total = cumulative[-1]
+    m = total / n_particles
+    radius_of_mass = lambda mass: np.interp(mass, cumulative, r)
+    xs, ys = [], []
+    inner, enclosed, ring = r_min, 0.0, 0
+    while total - enclosed > 0.5 * m:
+        middle = inner
+        for _ in range(4):    # the local spacing at the annulus' middle
+            spacing = np.sqrt(m / max(np.interp(middle, r, density), 1e-300))
+            middle = min(inner + 0.5 * spacing, r_max)
+        count = max(1, int(round(2.0 * np.pi * middle / spacing)))
+        count = min(count, int(round((total - enclosed) / m)))
+        if count == 0:
+            break
+        outer_mass = enclosed + count * m
+        outer = radius_of_mass(outer_mass)
+        moment = np.interp(outer, r, first_moment) - np.interp(inner, r, first_moment)
+        radius = moment / (count * m)
+        phase = 2.0 * np.pi * (np.arange(count) + (ring * GOLDEN) % 1.0) / count
+        xs.append(radius * np.cos(phase))
+        ys.append(radius * np.sin(phase))
+        inner, enclosed, ring = outer, outer_mass, ring + 1
+    x, y = np.concatenate(xs), np.concatenate(ys)
+    return x, y, m, total - len(x) * m
+
+
+def rotation_velocity(r, gm, sigma, cs, dr=1e-5):
+    """v_phi of a thin isothermal disc (p = cs^2 Sigma) in a point mass's potential:
+    v_phi^2 / r = GM / r^2 + (1/Sigma) dp/dr, so v_phi^2 = GM/r + cs^2 d ln Sigma / d ln r."""
+    r = np.asarray(r, dtype=float)
+    slope = (np.log(sigma(r + dr)) - np.log(sigma(r - dr))) / (2.0 * dr) * r
+    return np.sqrt(gm / r + cs * cs * slope)
+
+
+def viscous_ring(n_particles=10410, tau=0.016, nu=3e-3, cs=0.01, gm=1.0, mass=1.0, r0=1.0,
+                 r_min=0.2, r_max=2.5):
+    """The spreading ring of Sec. 5 at tau: Sigma of eq. (42), v_r of eq. (43), rotation with the
+    pressure correction. Returns a dict of x, y, vx, vy (arrays), m and mass_dropped."""
+    sigma = lambda r: ring_surface_density(r / r0, tau, mass=mass, r0=r0)
+    x, y, m, dropped = equal_mass_rings(sigma, n_particles, r_min, r_max)
+    r = np.hypot(x, y)
+    v_phi = rotation_velocity(r, gm, sigma, cs)
+    v_r = ring_radial_velocity(r / r0, tau, nu, r0=r0)
+    return {"x": x, "y": y, "vx": (v_r * x - v_phi * y) / r, "vy": (v_r * y + v_phi * x) / r,
+            "m": m, "mass_dropped": dropped}
+
+
+def write_data(path, particles, margin=0.5, title="SPH-GODUNOV disc"):
+    """A LAMMPS data file (atom_style atomic, one type of mass m, 2D) with Atoms and Velocities;
+    the box reaches margin beyond the outermost particle."""
+    x, y = particles["x"], particles["y"]
+    half = np.abs(np.concatenate([x, y])).max() + margin
+    lines = [f"# {title}", "", f"{len(x)} atoms", "1 atom types", "",
+             f"{-half:.16g} {half:.16g} xlo xhi", f"{-half:.16g} {half:.16g} ylo yhi",
+             "-0.5 0.5 zlo zhi", "", "Masses", "", f"1 {particles['m']:.16g}", "",
+             "Atoms # atomic", ""]
+    lines += [f"{k + 1} 1 {x[k]:.16g} {y[k]:.16g} 0" for k in range(len(x))]
+    lines += ["", "Velocities", ""]
+    lines += [f"{k + 1} {particles['vx'][k]:.16g} {particles['vy'][k]:.16g} 0"
+              for k in range(len(x))]
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("shape", choices=["ring"])
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--particles", type=int, default=10410)
+    parser.add_argument("--tau", type=float, default=0.016)
+    parser.add_argument("--nu", type=float, default=3e-3)
+    parser.add_argument("--cs", type=float, default=0.01)
+    args = parser.parse_args(argv)
+    ring = viscous_ring(args.particles, args.tau, args.nu, args.cs)
+    write_data(args.out, ring, title=f"viscous ring, tau {args.tau}, nu {args.nu}, cs {args.cs}")
+    print(f"wrote {args.out}: {len(ring['x'])} particles of mass {ring['m']:.6g}, "
+          f"{ring['mass_dropped']:.2e} of the mass left out")
+
+
+if __name__ == "__main__":
+    main()

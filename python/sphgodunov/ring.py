@@ -1,0 +1,88 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
+"""Scoring the viscous ring of examples/ring (Sec. 5, Fig. 8) against eqs. (42)-(43):
+the surface density profile, its peak, width and the effective viscosity that fits it."""
+
+import glob
+import os
+
+import numpy as np
+
+from .analytic import ring_radial_velocity, ring_surface_density
+from .couette import read_dump
+
+
+def snapshots(folder):
+    """{tau: dump columns} of every ring_<tau>.dump in folder, with r and v_r added."""
+    result = {}
+    for path in glob.glob(os.path.join(folder, "ring_*.dump")):
+        tau = float(os.path.basename(path)[len("ring_"):-len(".dump")])
+        snap = read_dump(path)
+        snap["r"] = np.hypot(snap["x"], snap["y"])
+        snap["vr"] = (snap["x"] * snap["vx"] + snap["y"] * snap["vy"]) / snap["r"]
+        result[tau] = snap
+    return dict(sorted(result.items()))
+
+
+def radial_profile(r, values, width=0.01, lo=0.3, hi=2.0):
+    """The median of values in radial bins of the given width: (bin centres, medians), empty
+    bins left out (the azimuthal mean that Fig. 8 draws, robust to the few capped particles)."""
+    edges = np.arange(lo, hi + width, width)
+    index = np.digitize(r, edges) - 1
+    centres, medians = [], []
+    for k in range(len(edges) - 1):
+        inside = values[index == k]
+        if len(inside):
+            centres.append(0.5 * (edges[k] + edges[k + 1]))
+            medians.append(np.median(inside))
+    return np.array(centres), np.array(medians)
+
+
+def peak_and_width(r, sigma):
+    """Radius and height of the peak of a profile (a parabola through the highest bin and its
+    neighbours) and its full width at half maximum (linear interpolation)."""
+    k = int(np.argmax(sigma))
+    k = min(max(k, 1), len(sigma) - 2)
+    a, b, c = np.polyfit(r[k - 1:k + 2], sigma[k - 1:k + 2], 2)
+    peak_r = -b / (2.0 * a)
+    peak = c - b * b / (4.0 * a)
+    half = 0.5 * peak
+    above = np.nonzero(sigma >= half)[0]
+    i, j = above[0], above[-1]
+    left = np.interp(half, [sigma[i - 1], sigma[i]], [r[i - 1], r[i]]) if i > 0 else r[i]
+    right = np.interp(half, [sigma[j + 1], sigma[j]], [r[j + 1], r[j]]) if j + 1 < len(r) else r[j]
+    return peak_r, peak, right - left
+
+
+def fitted_tau(r, sigma, tau_guess):
+    """The tau at which eq. (42) fits the profile best (least squares over the bins with sigma
+    above a tenth of its peak): the spreading the run achieved."""
+    from scipy.optimize import minimize_scalar
+    use = sigma > 0.1 * sigma.max()
+
+    def misfit(tau):
+        return np.mean((sigma[use] - ring_surface_density(r[use], tau)) ** 2)
+
+    return float(minimize_scalar(misfit, bounds=(0.3 * tau_guess, 3.0 * tau_guess),
+                                 method="bounded").x)
+
+
+def score(snap, tau, nu, tau0=0.016):
+    """Numbers of one snapshot: peak radius, peak Sigma, FWHM (run and eq. 42), the fitted tau
+    and the effective viscosity it gives, the rms error of Sigma and v_r in the ring (where
+    Sigma > Sigma_peak/10), and the rms azimuthal scatter of Sigma about its radial median."""
+    r_bins, sigma_bins = radial_profile(snap["r"], snap["d_rho"])
+    peak_r, peak, fwhm = peak_and_width(r_bins, sigma_bins)
+    fine = np.linspace(0.3, 2.0, 20001)
+    exact = ring_surface_density(fine, tau)
+    exact_peak_r, exact_peak, exact_fwhm = peak_and_width(fine, exact)
+    tau_fit = fitted_tau(r_bins, sigma_bins, tau)
+    ring = ring_surface_density(snap["r"], tau) > 0.1 * exact_peak
+    sigma_error = snap["d_rho"][ring] - ring_surface_density(snap["r"][ring], tau)
+    vr_error = snap["vr"][ring] - ring_radial_velocity(snap["r"][ring], tau, nu)
+    median_at = np.interp(snap["r"][ring], r_bins, sigma_bins)
+    return {"peak_r": peak_r, "peak_r_exact": exact_peak_r, "peak": peak, "peak_exact": exact_peak,
+            "fwhm": fwhm, "fwhm_exact": exact_fwhm, "tau_fit": tau_fit,
+            "nu_fit": nu * (tau_fit - tau0) / (tau - tau0) if tau > tau0 else nu,
+            "sigma_rms": float(np.sqrt(np.mean(sigma_error ** 2)) / exact_peak),
+            "vr_rms": float(np.sqrt(np.mean(vr_error ** 2))),
+            "scatter": float(np.sqrt(np.mean((snap["d_rho"][ring] - median_at) ** 2)) / exact_peak)}
