@@ -38,11 +38,14 @@ SLOTS = {
     "pair_sph_viscous_double_sum": "pair_style sph/viscous/double-sum\npair_coeff * * 0.1",
     "fix_sph_godunov_block": "fix blocks walls sph/godunov/block",
     "fix_sph_godunov_integrate": "fix integrate fluid sph/godunov/integrate",
+    "fix_sph_godunov_gravity": "",
 }
 # the other pair pages take the place of the pair line
 PAIR_PAGES = ("pair_godunov_sph", "pair_sph_standard", "pair_sph_viscous_single_sum")
 ORDER = ["fix_sph_godunov", "pair_sph_viscous_double_sum", "fix_sph_godunov_block",
-         "fix_sph_godunov_integrate"]
+         "fix_sph_godunov_integrate", "fix_sph_godunov_gravity"]
+# a point mass needs a box that is not periodic in its plane (free surfaces: hcap)
+NON_PERIODIC = ("fix_sph_godunov_gravity",)
 
 
 def examples(page):
@@ -64,7 +67,11 @@ def test_every_style_has_a_page():
 @pytest.mark.parametrize("page, example", CASES, ids=[f"{p}:{i}" for i, (p, _) in enumerate(CASES)])
 def test_doc_example_runs(page, example):
     slot = "pair_sph_viscous_double_sum" if page in PAIR_PAGES else page
-    script = SETUP + "\n".join(example if name == slot else SLOTS[name] for name in ORDER)
+    setup, slots = SETUP, dict(SLOTS)
+    if page in NON_PERIODIC:    # free surfaces: h would outgrow the cutoff there
+        setup = SETUP.replace("boundary p p p", "boundary f f p")
+        slots["fix_sph_godunov"] += " hcap yes"
+    script = setup + "\n".join(example if name == slot else slots[name] for name in ORDER)
     script += "\nset group all d_u 2.5\nset group walls d_rho 1.0\nrun 3\n"
     lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     try:

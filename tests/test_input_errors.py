@@ -136,6 +136,8 @@ ERRORS = [
     ("hub", "fix int all sph/godunov/integrate until soon", "Expected floating point parameter instead of 'soon'"),
     ("box", "pair_style zero 0.1\npair_coeff * *\nfix int all sph/godunov/integrate\nrun 0",
      "Fix sph/godunov/integrate requires fix sph/godunov"),
+    ("hub", "fix int all sph/godunov/integrate external leapfrog",
+     "external must be verlet or euler, not leapfrog"),
     ("hub", VISCOUS + "fix int all sph/godunov/integrate\nfix wall all sph/godunov/block vx 0.0\n"
             "set group all d_rho 1.0\nrun 0", "block atoms must not be integrated as fluid"),
     # ---- fix sph/godunov/block ---------------------------------------------------------
@@ -148,11 +150,21 @@ ERRORS = [
             "run 0", "variable s is neither equal- nor atom-style"),
     ("box", "pair_style zero 0.1\npair_coeff * *\nfix b all sph/godunov/block vx 0.0\nrun 0",
      "Fix sph/godunov/block requires fix sph/godunov"),
+    # ---- fix sph/godunov/gravity -------------------------------------------------------
+    ("box", "fix g all sph/godunov/gravity 1.0 0 0", "Illegal fix sph/godunov/gravity GM x y z"),
+    ("box", "fix g all sph/godunov/gravity -1.0 0 0 0", "GM must be > 0, not -1.0"),
+    ("box", "fix g all sph/godunov/gravity 1.0 0 0 0 soften -0.1", "soften must be >= 0, not -0.1"),
+    ("box", "fix g all sph/godunov/gravity 1.0 0 0 0 accrete -1", "accrete must be >= 0, not -1"),
+    ("box", "fix g all sph/godunov/gravity 1.0 0 0 0 cacc 0", "cacc must be > 0, not 0"),
+    ("box", "fix g all sph/godunov/gravity 1.0 0 0 0 mass 2", "Unknown fix sph/godunov/gravity keyword: mass"),
+    ("box", "fix g all sph/godunov/gravity 1.0 0 0 0\npair_style zero 0.1\npair_coeff * *\nrun 0",
+     "needs a box that is not periodic in x, y: a point mass has no periodic images"),
     # ---- the smoothing length --------------------------------------------------------
     ("hub", "unfix sph\nfix sph all sph/godunov cutoff 0.27 eta 2.0\n" + VISCOUS + "run 0",
      "raise the cutoff of fix sph/godunov"),
     ("one atom", "fix sph all sph/godunov cutoff 0.27\n" + VISCOUS + "run 0",
      "atom 1 is isolated: 0 neighbours inside radius"),
+    ("hub", "fix sph2 all sph/godunov cutoff 0.1 hcap often", "Expected boolean parameter instead of 'often'"),
 ]
 
 

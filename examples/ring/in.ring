@@ -34,7 +34,7 @@ atom_style      atomic
 comm_modify     vel yes
 read_data       ${data}
 neighbor        $(0.1*v_hcap) bin
-neigh_modify    every 1 delay 0 check yes
+neigh_modify    every 1 delay 0 check yes one 10000 page 100000   # up to thousands within the cutoff
 
 fix             sph all sph/godunov cutoff ${rc} eta ${eta} hcap yes
 # the pair styles of the chosen viscosity (labels: LAMMPS's if compares no strings with '-')
@@ -60,7 +60,7 @@ compute         spin all reduce sum v_lz_atom
 variable        lz equal c_spin
 thermo_style    custom step time v_tau dt f_integrate[2] f_integrate[3] f_integrate[6] &
                 atoms pe ke v_lz f_star[1] f_star[7] f_star[9] f_sph[4]
-thermo_modify   norm no lost ignore
+thermo_modify   norm no
 thermo          100
 shell           mkdir ${out}
 

@@ -17,38 +17,47 @@ from .analytic import ring_radial_velocity, ring_surface_density
 GOLDEN = 0.5 * (np.sqrt(5.0) - 1.0)
 
 
-def equal_mass_rings(sigma, n_particles, r_min, r_max, samples=200001):
+def equal_mass_rings(sigma, n_particles, r_min, r_max, min_ring=32, samples=200001):
     """Equal-mass particles on rings that sample sigma(r) between r_min and r_max.
 
-    Each particle has mass m = M/n_particles (M the mass between r_min and r_max). Ring k is an
-    annulus [b_k, b_k+1] holding exactly N_k m, with N_k = round(2 pi r / s) and the local
-    spacing s = sqrt(m / Sigma): so the particles sit about s apart along and across the rings
-    and SPH's h = eta sqrt(m/rho) follows Sigma (the resolution of a Lagrangian method follows
-    the mass). The particles of a ring sit at its mass-weighted mean radius, their phases
-    shifted by the golden ratio from ring to ring so that no radial lines form. The mass left
-    over at the outer edge (less than one ring) is dropped and reported.
+    Each particle has mass m. Ring k is an annulus [b_k, b_k+1] holding exactly N_k m, with
+    N_k = round(2 pi r / s) and the local spacing s = sqrt(m / Sigma): so the particles sit
+    about s apart along and across the rings and SPH's h = eta sqrt(m/rho) follows Sigma (the
+    resolution of a Lagrangian method follows the mass). The particles of a ring sit at its
+    mass-weighted mean radius, their phases shifted by the golden ratio from ring to ring so
+    that no radial lines form. Where a ring would hold fewer than min_ring particles (the
+    tails, where s grows without bound) the sampling stops: a ring of a few particles is
+    lopsided, and it seeded the break-up of the viscous ring's inner edge. The mass of those
+    tails is left out and reported; m = (the mass kept)/n_particles.
 
-    Returns (x, y, m, mass_dropped)."""
+    Returns (x, y, m, mass_left_out)."""
     r = np.linspace(r_min, r_max, samples)
     density = np.asarray(sigma(r), dtype=float)
     dm = 2.0 * np.pi * r * density
     cumulative = np.concatenate([[0.0], np.cumsum(0.5 * (dm[1:] + dm[:-1]) * np.diff(r))])
     first_moment = np.concatenate([[0.0], np.cumsum(0.5 * (dm[1:] * r[1:] + dm[:-1] * r[:-1])
                                                     * np.diff(r))])
-    total = cumulative[-1]
-    m = total / n_particles
+    # the radii where a ring holds at least min_ring particles: 2 pi r sqrt(Sigma/m) >= min_ring
+    m = cumulative[-1] / n_particles
+    for _ in range(5):
+        kept = np.nonzero(2.0 * np.pi * r * np.sqrt(density / m) >= min_ring)[0]
+        lo, hi = r[kept[0]], r[kept[-1]]
+        mass_lo, mass_hi = np.interp(lo, r, cumulative), np.interp(hi, r, cumulative)
+        m = (mass_hi - mass_lo) / n_particles
     radius_of_mass = lambda mass: np.interp(mass, cumulative, r)
     xs, ys = [], []
-    inner, enclosed, ring = r_min, 0.0, 0
-    while total - enclosed > 0.5 * m:
+    inner, enclosed, ring = lo, mass_lo, 0
+    for _ in range(n_particles):
+        if mass_hi - enclosed < 0.5 * m:
+            break
         middle = inner
         for _ in range(4):    # the local spacing at the annulus' middle
             spacing = np.sqrt(m / max(np.interp(middle, r, density), 1e-300))
             middle = min(inner + 0.5 * spacing, r_max)
-        count = max(1, int(round(2.0 * np.pi * middle / spacing)))
-        count = min(count, int(round((total - enclosed) / m)))
-        if count == 0:
-            break
+        left = int(round((mass_hi - enclosed) / m))
+        count = min(max(min_ring, int(round(2.0 * np.pi * middle / spacing))), left)
+        if left - count < min_ring:    # the last ring takes what is left
+            count = left
         outer_mass = enclosed + count * m
         outer = radius_of_mass(outer_mass)
         moment = np.interp(outer, r, first_moment) - np.interp(inner, r, first_moment)
@@ -58,7 +67,7 @@ def equal_mass_rings(sigma, n_particles, r_min, r_max, samples=200001):
         ys.append(radius * np.sin(phase))
         inner, enclosed, ring = outer, outer_mass, ring + 1
     x, y = np.concatenate(xs), np.concatenate(ys)
-    return x, y, m, total - len(x) * m
+    return x, y, m, cumulative[-1] - len(x) * m
 
 
 def rotation_velocity(r, gm, sigma, cs, dr=1e-5):

@@ -94,7 +94,7 @@ def cases(fast=False):
     # Re sweep with hydrodynamics, GSPH orders 1 and 2: the CFL step makes the cost grow as
     # 1/nu, so the sweep runs at half the resolution of the viscosity-only one
     for order in (1, 2):
-        for nu in ([1e-2] if fast else [1e-2, 3e-3, 1e-3, 3e-4]):
+        for nu in ([1e-2] if fast else [1e-2, 3e-3, 1e-3, 3e-4, 1e-4]):
             out.append(Case(f"re_sweep_hydro_order{order}_nu{nu:g}", "re_sweep_hydro",
                             "high_re/in.high_re",
                             dict(n=n_high // 2, nu=nu, viscous="double-sum", hydro="yes",
@@ -357,14 +357,19 @@ def figures(out, results):
         left.set_xlabel(r"$x$"), left.set_ylabel(r"$v_x$")
         right.set_xlabel(r"$dv_x/dy$"), right.set_ylabel(r"$y$")
         save(fig, os.path.join(out, "high_re_fig4.png"), legend_axis=left)
-    sweep = [c for c in CASES_RUN if c.group == "re_sweep" and c.name in results]
+    sweep = [c for c in CASES_RUN if c.group in ("re_sweep", "re_sweep_hydro") and c.name in results]
     if sweep:
         from .plots import plt, save
         fig, ax = plt.subplots(figsize=(5.0, 4.0))
-        first = str(min(sweep[0].times))
-        for viscous, style in (("double-sum", "ko-"), ("single-sum", "bs-")):
-            runs = sorted((c for c in sweep if c.variables["viscous"] == viscous),
-                          key=lambda c: -c.variables["nu"])
+        first = "0.2"
+        def chosen(group, key, value):
+            return lambda c: c.group == group and c.variables[key] == value
+        curves = (("double-sum", "ko-", chosen("re_sweep", "viscous", "double-sum")),
+                  ("single-sum", "bs-", chosen("re_sweep", "viscous", "single-sum")),
+                  ("double sum + GSPH order 1, n = 16", "g^--", chosen("re_sweep_hydro", "order", 1)),
+                  ("double sum + GSPH order 2, n = 16", "rv--", chosen("re_sweep_hydro", "order", 2)))
+        for viscous, style, selected in curves:
+            runs = sorted((c for c in sweep if selected(c)), key=lambda c: -c.variables["nu"])
             laminar = [(V0 / c.variables["nu"], results[c.name]["outputs"][first]["spread"])
                        for c in runs if first in results[c.name]["outputs"]]
             stopped = [V0 / c.variables["nu"] for c in runs if first not in results[c.name]["outputs"]]

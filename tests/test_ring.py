@@ -1,0 +1,164 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
+"""The viscous ring of Sec. 5 reduced (2000 particles, tau 0.016 to 0.054): eqs. (42)-(43) on
+their own, the equal-mass sampling, the spreading against eq. (42), the cold ring without
+viscosity that must stay put, the torque of each viscous operator, angular momentum, and the
+same run on 2 ranks (docs/disc.md)."""
+
+import os
+
+import numpy as np
+import pytest
+
+from conftest import EXAMPLES, run_lmp
+from lammps import lammps
+from sphgodunov.analytic import ring_radial_velocity, ring_surface_density
+from sphgodunov.couette import read_dump
+from sphgodunov.disc import viscous_ring, write_data
+from sphgodunov.ring import score, snapshots
+
+INPUT = os.path.join(EXAMPLES, "ring", "in.ring")
+NU = 3e-3
+
+
+def test_eq_42_peaks_and_mass():
+    # the reference peaks of Lynden-Bell & Pringle's ring (independent numbers): peak radius,
+    # Sigma_peak pi r0^2 / m and FWHM at four tau, measured 0.994/2.2369/0.2113,
+    # 0.9878/1.5866/0.2997, 0.9753/1.1289/0.4268, 0.949/0.8088/0.6137; the mass is 1 but for
+    # what has flowed into r = 0 (the solution's torque-free centre accretes): measured
+    # 0, 5.6e-16, 5.5e-9, 2.2e-5
+    x = np.linspace(1e-4, 3.0, 300001)
+    for tau, (peak_x, peak, fwhm) in {0.016: (0.994, 2.237, 0.211), 0.032: (0.988, 1.587, 0.300),
+                                      0.064: (0.975, 1.129, 0.427),
+                                      0.128: (0.949, 0.809, 0.614)}.items():
+        sigma = np.pi * ring_surface_density(x, tau)
+        above = x[sigma >= 0.5 * sigma.max()]
+        assert abs(x[np.argmax(sigma)] - peak_x) < 6e-4
+        assert abs(sigma.max() - peak) < 6e-4
+        assert abs(above[-1] - above[0] - fwhm) < 1e-3
+        mass = np.trapezoid(2.0 * np.pi * x * ring_surface_density(x, tau), x)
+        assert 0.0 <= 1.0 - mass < (1e-8 if tau < 0.1 else 2.5e-5)
+
+
+def test_eq_43_is_the_continuity_of_eq_42():
+    # d Sigma/dt + (1/r) d(r Sigma v_r)/dr = 0 with tau = 12 nu t: residual at tau = 0.05
+    # relative to the terms' size, measured 2.0e-7 (the error of the finite differences)
+    r = np.linspace(0.6, 1.5, 9001)
+    tau, dtau, dr = 0.05, 1e-6, r[1] - r[0]
+    dsigma_dt = 12.0 * NU * (ring_surface_density(r, tau + dtau)
+                             - ring_surface_density(r, tau - dtau)) / (2.0 * dtau)
+    flux = r * ring_surface_density(r, tau) * ring_radial_velocity(r, tau, NU)
+    residual = dsigma_dt[1:-1] + (flux[2:] - flux[:-2]) / (2.0 * dr) / r[1:-1]
+    assert np.abs(residual).max() < 3e-7 * np.abs(dsigma_dt).max()
+
+
+def test_equal_mass_rings_follow_sigma():
+    # Every ring holds at least 32 particles (no lopsided rings in the tails), the tails'
+    # mass is reported, and the particles sit as far apart across the rings as along them:
+    # (ring spacing) / (2 pi r / N) measured median 1.008 and 1.002 at 2000 and 10410
+    # particles, 0.55 ... 1.17 at the edge rings (the last takes what is left)
+    for n in (2000, 10410):
+        ring = viscous_ring(n)
+        r = np.hypot(ring["x"], ring["y"])
+        radii, counts = np.unique(np.round(r, 9), return_counts=True)
+        assert len(r) == n and counts.min() >= 32
+        assert abs(n * ring["m"] + ring["mass_dropped"] - 1.0) < 1e-12
+        assert 0.0 < ring["mass_dropped"] < 5e-3
+        ratio = np.gradient(radii) / (2.0 * np.pi * radii / counts)
+        assert abs(np.median(ratio) - 1.0) < 0.01 and 0.5 < ratio.min() and ratio.max() < 1.2
+
+
+def run_ring(tmp_path, name, nu=NU, viscous="double-sum", nprocs=1, tauend=0.054):
+    """The example input on a 2000-particle ring; returns its snapshots."""
+    data = tmp_path / f"{name}.data"
+    write_data(str(data), viscous_ring(2000, nu=nu if viscous != "none" else 0.0))
+    out = tmp_path / name
+    args = ["-in", INPUT, "-nocite", "-log", str(tmp_path / f"{name}.log"), "-screen", "none",
+            "-var", "data", str(data), "-var", "out", str(out), "-var", "nu", str(nu),
+            "-var", "viscous", viscous, "-var", "hcap", "0.1", "-var", "tauout", "0.016", str(tauend)]
+    result = run_lmp(args, nprocs=nprocs, cwd=os.path.dirname(INPUT))
+    assert result.returncode == 0, open(tmp_path / f"{name}.log").read()[-2000:]
+    return snapshots(str(out))
+
+
+def test_reduced_ring_spreads_as_eq_42(tmp_path):
+    # tau 0.016 -> 0.054, 32 steps. Measured: peak radius 0.9689 (eq. 42: 0.9792), peak Sigma
+    # 0.3613 (0.3904, 7.4% low), FWHM 0.438 (0.391), fitted nu 3.87e-3 (29% above nu: the
+    # 10410-particle ring gives 3.68e-3, 40000 particles 3.67e-3; docs/disc.md), azimuthal
+    # scatter 7.7e-3 of the peak, v_r rms 1.2e-2 against eq. (43)
+    ring = run_ring(tmp_path, "ring")
+    numbers = score(ring[0.054], 0.054, NU)
+    assert abs(numbers["peak_r"] - numbers["peak_r_exact"]) < 0.011
+    assert abs(numbers["peak"] / numbers["peak_exact"] - 1.0) < 0.078
+    assert 3.7e-3 < numbers["nu_fit"] < 4.0e-3
+    assert numbers["scatter"] < 1.0e-2
+
+
+def test_cold_ring_without_viscosity_stays_put(tmp_path):
+    # The nu = 0 control: no viscosity, v_r = 0, the same time (tau 0.016 -> 0.054 at the clock
+    # of nu = 3e-3). Pressure (c_s = 0.01, Mach 100) and the Riemann solver's own dissipation
+    # spread it by the equivalent of nu = 1.6e-6, 0.05% of the physical 3e-3; peak radius
+    # 0.99344 against 0.99366 at the start, the peak 1.15% higher (0.7082 against 0.7001: the
+    # summation density of the cold ring settles)
+    ring = run_ring(tmp_path, "cold", viscous="none")
+    start, end = score(ring[0.016], 0.016, NU), score(ring[0.054], 0.016, NU)
+    spread = NU * (end["tau_fit"] - start["tau_fit"]) / (0.054 - 0.016)
+    assert abs(spread) < 1.0e-5
+    assert abs(end["peak_r"] - start["peak_r"]) < 5e-4
+    assert abs(end["peak"] / start["peak"] - 1.0) < 0.015
+
+
+def azimuthal_acceleration(tmp_path, pair, particles=10410, hcap=0.06):
+    """a_phi of every particle of the tau = 0.016 ring from one evaluation of the pair style
+    alone, and the torque of eq. (42), -(3 nu/2) d(Sigma r^1/2)/dr / (Sigma r^2)."""
+    data = tmp_path / "torque.data"
+    write_data(str(data), viscous_ring(particles))
+    lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    lmp.commands_string(f"""
+        units lj
+        dimension 2
+        boundary s s p
+        atom_style atomic
+        comm_modify vel yes
+        read_data {data}
+        fix sph all sph/godunov cutoff {3.0 * np.sqrt(2.0) * hcap} hcap yes
+        pair_style {pair}
+        pair_coeff * * {NU}
+        run 0
+    """)
+    n = lmp.extract_global("nlocal")
+    x = np.array(lmp.numpy.extract_atom("x")[:n, :2])
+    f = np.array(lmp.numpy.extract_atom("f")[:n, :2])
+    mass = lmp.numpy.extract_atom("mass")[1]
+    lmp.close()
+    r = np.hypot(x[:, 0], x[:, 1])
+    a_phi = (x[:, 0] * f[:, 1] - x[:, 1] * f[:, 0]) / r / mass
+    sigma = lambda rr: ring_surface_density(rr, 0.016)
+    dr = 1e-6
+    torque = -1.5 * NU * (sigma(r + dr) * np.sqrt(r + dr) - sigma(r - dr) * np.sqrt(r - dr)) / (
+        2.0 * dr) / (sigma(r) * r ** 2)
+    return r, a_phi, torque
+
+
+def test_double_sum_gives_the_torque_of_eq_42_and_the_single_sum_a_third(tmp_path):
+    # The paper's 10410 particles at tau = 0.016. On the flanks (0.88 < r < 0.96 and
+    # 1.03 < r < 1.11, where the gradient of Sigma carries the torque) the mean a_phi against
+    # eq. (42): measured double sum 0.979 and 0.974 (1.14, 1.18 at 2000 particles), single sum
+    # 0.36 and 0.28: Morris's operator is div(eta grad v), whose eta' dv_phi/dr is a third of
+    # the stress's eta' r dOmega/dr (docs/pair_sph_viscous_single_sum.rst)
+    for pair, bounds in (("sph/viscous/double-sum", (0.965, 0.99)),
+                         ("sph/viscous/single-sum", (0.27, 0.37))):
+        r, a_phi, torque = azimuthal_acceleration(tmp_path, pair)
+        for lo, hi in ((0.88, 0.96), (1.03, 1.11)):
+            band = (r > lo) & (r < hi)
+            ratio = a_phi[band].mean() / torque[band].mean()
+            assert bounds[0] < ratio < bounds[1], (pair, lo, ratio)
+
+
+def test_ring_is_independent_of_the_number_of_ranks(tmp_path):
+    # the same ring on 1 and 2 ranks to tau = 0.03: largest differences measured 1.1e-15 in x,
+    # 3.9e-16 in v, 1.3e-15 in rho
+    serial = run_ring(tmp_path, "np1", tauend=0.03)
+    parallel = run_ring(tmp_path, "np2", tauend=0.03, nprocs=2)
+    a, b = serial[0.03], parallel[0.03]
+    for key in ("x", "y", "vx", "vy", "d_rho"):
+        assert np.abs(a[key] - b[key]).max() < 1e-14, key
