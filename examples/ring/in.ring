@@ -7,6 +7,8 @@
 #     python -m sphgodunov.disc ring --out ring.data --particles 10410 --nu 3e-3 --cs 0.01
 #   usage: lmp -in in.ring [-var nu 3e-3] [-var data ring.data] [-var out out]
 #          [-var viscous double-sum|single-sum|none] [-var hcap 0.06] [-var tauend 0.168]
+#          [-var vopts "zigzag 0.1"] [-var order 1] [-var cs 0.03] [-var cvisc 0.03]
+#   about 1.5 minutes on one core to tau = 0.168 (docs/disc.md gives what it shows)
 
 # ---- parameters (override with -var NAME VALUE) ----
 variable nu      index 3e-3       # kinematic viscosity (the paper: 3e-3 and 5e-3)
@@ -21,6 +23,8 @@ variable eta     index 1.0        # h = eta (m/rho)^(1/2)
 variable tau0    index 0.016      # tau of the initial state
 variable tauend  index 0.168      # run to this tau
 variable out     index out        # folder of the snapshots
+variable vopts   index ""         # more keywords of the viscous style, e.g. "zigzag 0.1"
+variable cvisc   index 0.125      # viscous step dt = cvisc h^2/nu
 
 variable rc      equal 3.0*sqrt(2.0)*${hcap}   # the mutually smoothed Gaussian's support
 variable tnu     equal 1.0/(12.0*${nu})   # t per unit tau (eq. 40); with viscous none nu
@@ -45,13 +49,13 @@ pair_coeff      * *
 jump            SELF pair_done
 label           pair_double-sum
 label           pair_single-sum
-pair_style      hybrid/overlay godunov/sph isothermal ${cs} order ${order} sph/viscous/${viscous}
+pair_style      hybrid/overlay godunov/sph isothermal ${cs} order ${order} sph/viscous/${viscous} ${vopts}
 pair_coeff      * * godunov/sph
 pair_coeff      * * sph/viscous/${viscous} ${nu}
 label           pair_done
 fix             star all sph/godunov/gravity 1.0 0 0 0 accrete ${accrete}
 fix_modify      star energy yes
-fix             integrate all sph/godunov/integrate
+fix             integrate all sph/godunov/integrate cvisc ${cvisc}
 
 # ---- output: tau, the step and its limits, the mass, angular momentum and number accreted ----
 variable        tau equal ${tau0}+time/${tnu}
@@ -68,7 +72,7 @@ shell           mkdir ${out}
 variable        tauout index 0.016 0.054 0.168
 label           next_output
 if              "${tauout} > ${tauend}" then "jump SELF done"
-fix             integrate all sph/godunov/integrate until $((v_tauout-v_tau0)*v_tnu)
+fix             integrate all sph/godunov/integrate cvisc ${cvisc} until $((v_tauout-v_tau0)*v_tnu)
 run             100000000
 write_dump      all custom ${out}/ring_${tauout}.dump id x y vx vy d_rho d_h &
                 modify sort id format float %.16g
