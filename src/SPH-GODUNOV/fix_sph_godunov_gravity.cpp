@@ -3,6 +3,8 @@
 
 #include "fix_sph_godunov_gravity.h"
 
+#include "sph_point_mass.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -19,6 +21,8 @@ using namespace FixConst;
 
 // Phantom's force criterion (Price et al. 2018, C_force = 0.25): dt <= 0.25 sqrt(h/|a|)
 static constexpr double DEFAULT_CACC = 0.25;
+
+using SPHGodunov::PointMass;
 
 /* ----------------------------------------------------------------------
    remove owned atom i: the last owned atom takes its place in every
@@ -153,7 +157,8 @@ double FixSPHGodunovGravity::offset(const double *x, double d[3]) const
 }
 
 /* ----------------------------------------------------------------------
-   a = -GM d / (|d|^2 + eps^2)^(3/2), phi = -GM / sqrt(|d|^2 + eps^2)
+   the point mass's force on every atom of the group (sph_point_mass.h), its
+   potential energy, and the atoms inside the accretion radius
 ------------------------------------------------------------------------- */
 
 void FixSPHGodunovGravity::post_force(int)
@@ -162,17 +167,17 @@ void FixSPHGodunovGravity::post_force(int)
   double **f = atom->f;
   int *mask = atom->mask;
   const double radius2 = accrete_radius_ * accrete_radius_;
+  const PointMass star{gm_, soft2_};
   potential_local_ = 0.0;
   inside_local_ = 0;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     double d[3];
     const double r2 = offset(x[i], d);
-    const double inv_r = 1.0 / std::sqrt(r2 + soft2_);
     const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-    const double strength = -gm_ * m * inv_r * inv_r * inv_r;
+    const double strength = m * star.acceleration_factor(r2);
     for (int a = 0; a < 3; ++a) f[i][a] += strength * d[a];
-    potential_local_ -= gm_ * m * inv_r;
+    potential_local_ += m * star.potential(r2);
     inside_local_ += r2 < radius2;
   }
 }
@@ -202,6 +207,7 @@ void FixSPHGodunovGravity::pre_exchange()
   int *mask = atom->mask;
   const double *u = hub_ ? hub_->internal_energy() : nullptr;
   const double radius2 = accrete_radius_ * accrete_radius_;
+  const PointMass star{gm_, soft2_};
   double local[NTALLY] = {};
   for (int i = atom->nlocal - 1; i >= 0; --i) {
     if (!(mask[i] & groupbit)) continue;
@@ -209,8 +215,7 @@ void FixSPHGodunovGravity::pre_exchange()
     const double r2 = offset(x[i], d);
     if (r2 >= radius2) continue;
     const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-    const double inv_r = 1.0 / std::sqrt(r2 + soft2_);
-    const double kick = -0.5 * update->dt * gm_ * inv_r * inv_r * inv_r;
+    const double kick = 0.5 * update->dt * star.acceleration_factor(r2);
     const double vi[3] = {v[i][0] + kick * d[0], v[i][1] + kick * d[1], v[i][2] + kick * d[2]};
     local[MASS] += m;
     for (int a = 0; a < 3; ++a) local[PX + a] += m * vi[a];
@@ -218,7 +223,7 @@ void FixSPHGodunovGravity::pre_exchange()
     local[LY] += m * (d[2] * vi[0] - d[0] * vi[2]);
     local[LZ] += m * (d[0] * vi[1] - d[1] * vi[0]);
     local[ENERGY] += m * (0.5 * (vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]) +
-                          (u ? u[i] : 0.0) - gm_ * inv_r);
+                          (u ? u[i] : 0.0) + star.potential(r2));
     local[COUNT] += 1.0;
     remove_owned_atom(atom, modify, i);
   }
@@ -247,13 +252,12 @@ double FixSPHGodunovGravity::local_step_limit()
   double **x = atom->x;
   int *mask = atom->mask;
   const double *h = hub_->smoothing_length();
+  const PointMass star{gm_, soft2_};
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     double d[3];
     const double r2 = offset(x[i], d);
-    const double inv_r2 = 1.0 / (r2 + soft2_);
-    const double accel = gm_ * std::sqrt(r2) * inv_r2 * std::sqrt(inv_r2);
-    if (accel > 0.0) limit = std::min(limit, cacc_ * std::sqrt(h[i] / accel));
+    limit = std::min(limit, SPHGodunov::acceleration_step_limit(cacc_, h[i], star.acceleration(r2)));
   }
   return limit;
 }

@@ -4,6 +4,7 @@
 
 #include "sph_eos.h"
 #include "sph_kernel.h"
+#include "sph_point_mass.h"
 #include "sph_riemann.h"
 #include "sph_slope_limiter.h"
 #include "sph_viscous_stress.h"
@@ -319,6 +320,20 @@ int main()
   const double c_ij = single_sum_coefficient(0.2, 0.8, 1.0, 4.0, -3.0, -5.0);
   check_below("single-sum coefficient", c_ij - (1.0 / 4.0 * -4.0), 1e-15);
   check(c_ij == single_sum_coefficient(0.8, 0.2, 4.0, 1.0, -5.0, -3.0), "single-sum symmetric", c_ij, 0.0);
+
+  // the point mass: a = -grad phi (central differences with dr = 1e-6, good to about 1e-10), the
+  // softened potential at 0 is -GM/eps, the step limit c sqrt(h/|a|) and none without a force
+  {
+    const PointMass star{2.0, 0.01};
+    const double r = 0.7, dr = 1e-6;
+    const double minus_grad = -(star.potential((r + dr) * (r + dr)) - star.potential((r - dr) * (r - dr))) / (2 * dr);
+    check_below("point mass a = -grad phi", (star.acceleration_factor(r * r) * r - minus_grad) / minus_grad, 1e-9);
+    check_below("point mass |a|", star.acceleration(r * r) + star.acceleration_factor(r * r) * r, 1e-15);
+    check_below("softened potential at the mass", star.potential(0.0) + 2.0 / 0.1, 1e-14);
+    check_below("unsoftened Kepler |a|", PointMass{1.0, 0.0}.acceleration(4.0) - 0.25, 1e-16);
+    check_below("acceleration step limit", acceleration_step_limit(0.25, 0.04, 4.0) - 0.025, 1e-17);
+    check(std::isinf(acceleration_step_limit(0.25, 0.04, 0.0)), "no force, no limit", 0.0, 0.0);
+  }
 
   riemann_tests();
   limiter_tests();
