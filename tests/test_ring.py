@@ -12,6 +12,7 @@ import pytest
 from conftest import EXAMPLES, run_lmp
 from lammps import lammps
 from sphgodunov.analytic import ring_radial_velocity, ring_surface_density
+from sphgodunov.axisymmetric import numbers, spread_ring
 from sphgodunov.couette import read_dump
 from sphgodunov.disc import viscous_ring, write_data
 from sphgodunov.ring import score, snapshots
@@ -67,6 +68,18 @@ def test_equal_mass_rings_follow_sigma():
         assert abs(np.median(ratio) - 1.0) < 0.01 and 0.5 < ratio.min() and ratio.max() < 1.2
 
 
+def test_full_axisymmetric_equations_tend_to_eq_42_as_nu_falls():
+    # eq. (42) neglects radial inertia, valid when the viscous time across the ring, w^2/nu,
+    # is long against 1/Omega. The axisymmetric Navier-Stokes ring (400 annuli) at tau = 0.054:
+    # fitted nu / nu measured 0.998 at nu = 3e-4, 1.040 at 1e-3, 1.251 at 3e-3; peak radius
+    # 0.9783, 0.9725, 0.9712 against eq. (42)'s 0.9792. 800 annuli change nu_fit by 1e-4.
+    for nu, ratio in ((3e-4, 0.998), (1e-3, 1.040), (3e-3, 1.251)):
+        r, sigma = spread_ring(nu, [0.054])[0.054]
+        assert abs(numbers(r, sigma, 0.054, nu)["nu_fit"] / nu - ratio) < 0.003
+    r, sigma = spread_ring(3e-4, [0.054])[0.054]
+    assert abs(numbers(r, sigma, 0.054, 3e-4)["peak_r"] - 0.9792) < 0.0012
+
+
 def run_ring(tmp_path, name, nu=NU, viscous="double-sum", nprocs=1, tauend=0.054):
     """The example input on a 2000-particle ring; returns its snapshots."""
     data = tmp_path / f"{name}.data"
@@ -85,12 +98,19 @@ def test_reduced_ring_spreads_as_eq_42(tmp_path):
     # 0.3613 (0.3904, 7.4% low), FWHM 0.438 (0.391), fitted nu 3.87e-3 (29% above nu: the
     # 10410-particle ring gives 3.68e-3, 40000 particles 3.67e-3; docs/disc.md), azimuthal
     # scatter 7.7e-3 of the peak, v_r rms 1.2e-2 against eq. (43)
+    # Against the full axisymmetric equations (which eq. 42 approximates): fitted nu 3.75e-3,
+    # peak radius 0.9712, peak 0.3612, FWHM 0.425: the reduced ring is within 3% of them
     ring = run_ring(tmp_path, "ring")
-    numbers = score(ring[0.054], 0.054, NU)
-    assert abs(numbers["peak_r"] - numbers["peak_r_exact"]) < 0.011
-    assert abs(numbers["peak"] / numbers["peak_exact"] - 1.0) < 0.078
-    assert 3.7e-3 < numbers["nu_fit"] < 4.0e-3
-    assert numbers["scatter"] < 1.0e-2
+    result = score(ring[0.054], 0.054, NU)
+    assert abs(result["peak_r"] - result["peak_r_exact"]) < 0.011
+    assert abs(result["peak"] / result["peak_exact"] - 1.0) < 0.078
+    assert 3.7e-3 < result["nu_fit"] < 4.0e-3
+    assert result["scatter"] < 1.0e-2
+    r, sigma = spread_ring(NU, [0.054])[0.054]
+    full = numbers(r, sigma, 0.054, NU)
+    assert abs(result["nu_fit"] / full["nu_fit"] - 1.0) < 0.035
+    assert abs(result["peak_r"] - full["peak_r"]) < 0.003
+    assert abs(result["peak"] / full["peak"] - 1.0) < 0.005
 
 
 def test_cold_ring_without_viscosity_stays_put(tmp_path):
