@@ -14,7 +14,7 @@ from conftest import EXAMPLES, assert_same_columns, by_position, run_on_ranks
 from lammps import lammps
 from sphgodunov.analytic import counter_moving_velocity, two_layer_time, two_layer_velocity
 from sphgodunov.couette import profiles
-from sphgodunov.planar_suite import cases, fitted_viscosity, interface, layers
+from sphgodunov.planar_suite import cases, fitted_viscosity, interface, layers, row_spread
 from sphgodunov.planar_suite import main as planar_suite_main
 
 TWO_LAYERS = os.path.join(EXAMPLES, "two_layers", "in.two_layers")
@@ -109,6 +109,21 @@ def test_high_re_single_sum_stays_laminar(tmp_path):
         rms = np.sqrt(np.mean((profile["vx"] - exact) ** 2)) / 0.1
         assert np.abs(profile["vy"]).max() == 0.0
         assert rms < HIGH_RE_THRESHOLDS[t], t
+
+
+def test_high_re_with_gsph_stays_laminar(tmp_path):
+    # Re = 100 (nu = 1e-3) with hydrodynamics, the paper's scheme (double sum, GSPH order 2),
+    # n = 8 so that the CFL-limited run stays short (the suite's re_sweep_hydro runs n = 16 to
+    # Re = 1000). Measured: row spread 3.4e-15 and 3.1e-15 at 0.1 and 0.2 t_nu (laminar: the
+    # viscosity-only double sum stops at 0.11 t_nu), rms error against eq. (33) 1.05e-2 and
+    # 1.07e-3 (GSPH's numerical viscosity at n = 8), |v_y| < 1.6e-4
+    result = run_input(HIGH_RE, tmp_path, [0.1, 0.2], n=8, hydro="yes", viscous="double-sum")
+    for t, bound in ((0.1, 1.1e-2), (0.2, 1.15e-3)):
+        profile = result[t]
+        exact = counter_moving_velocity(profile["y"], t * 1000.0, 1e-3)
+        assert row_spread(profile, 8) < 2e-14
+        assert np.sqrt(np.mean((profile["vx"] - exact) ** 2)) / 0.1 < bound
+        assert np.abs(profile["vy"]).max() < 2e-4
 
 
 @pytest.mark.mpi
