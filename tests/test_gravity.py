@@ -191,3 +191,52 @@ def test_accretion_is_independent_of_the_number_of_ranks(tmp_path, nprocs):
         tallies[ranks] = np.array([float(w) for w in line.split()[1:]])
     assert tallies[1][3] == tallies[nprocs][3] == 156
     assert np.abs(tallies[nprocs] / tallies[1] - 1.0).max() < 1e-14
+
+
+def ring_energy_drift(tmp_path, dtmax, external):
+    """A 2000-particle viscous ring (ideal gas, GSPH + double sum, GM = 1) to t = 1: the
+    relative change of ke + pe + sum m u, and the internal energy gained."""
+    from sphgodunov.disc import viscous_ring, write_data
+    data = tmp_path / "ring.data"
+    write_data(str(data), viscous_ring(2000))
+    lmp = fresh()
+    lmp.commands_string(f"""
+        units lj
+        dimension 2
+        boundary s s p
+        atom_style atomic
+        comm_modify vel yes
+        read_data {data}
+        neighbor 0.01 bin
+        neigh_modify one 5000 page 50000
+        fix sph all sph/godunov cutoff {3.0 * np.sqrt(2.0) * 0.1} hcap yes
+        set group all d_u 1.5e-4
+        pair_style hybrid/overlay godunov/sph sph/viscous/double-sum
+        pair_coeff * * godunov/sph 1.6666666666666667
+        pair_coeff * * sph/viscous/double-sum 3e-3
+        fix star all sph/godunov/gravity 1.0 0 0 0
+        fix_modify star energy yes
+        fix int all sph/godunov/integrate dtmax {dtmax} external {external}
+        variable etot equal ke+pe+f_sph[1]
+        thermo_style custom step time ke pe f_sph[1] v_etot
+        thermo_modify norm no
+        run 0
+    """)
+    start = lmp.last_thermo()
+    lmp.command(f"run {int(round(1.0 / dtmax))}")    # to t = 1 (dtmax is the smallest limit)
+    end = lmp.last_thermo()
+    lmp.close()
+    return end["v_etot"] / start["v_etot"] - 1.0, end["f_sph[1]"] - start["f_sph[1]"]
+
+
+def test_ring_in_gravity_keeps_kinetic_potential_and_internal_energy(tmp_path):
+    # The contract of the integrator with a central mass: the SPH forces exchange energy with u,
+    # gravity with the kinetic energy. Measured drift of ke + pe + U to t = 1 (verlet): 9.56e-6
+    # at dtmax 0.02, 2.38e-6 at 0.01 (second order), while the viscosity turns 7.86e-3 into
+    # heat; with external euler the drift is first order, -2.37e-2 at 0.02
+    coarse, heat = ring_energy_drift(tmp_path, 0.02, "verlet")
+    fine, _ = ring_energy_drift(tmp_path, 0.01, "verlet")
+    euler, _ = ring_energy_drift(tmp_path, 0.02, "euler")
+    assert abs(coarse) < 1.0e-5 and 3.8 < coarse / fine < 4.2
+    assert 7.8e-3 < heat < 7.9e-3
+    assert -2.5e-2 < euler < -2.2e-2
