@@ -616,13 +616,15 @@ void FixSPHGodunov::stop_on_smoothing_length(int i, double h_needed, int neighbo
     error->one(FLERR, "Fix sph/godunov: atom {} is isolated: {} neighbours inside radius {} and "
                "{} inside {}, where its kernel needs about {:.0f} (eta {}, {}d); its kernel "
                "gathers no more mass as it grows, so no smoothing length exists at any cutoff: "
-               "give it neighbours", atom->tag[i], neighbours, radius, inner, 0.5 * radius,
+               "give it neighbours, or let fix sph/godunov hold it at the largest h (hcap yes)",
+               atom->tag[i], neighbours, radius, inner, 0.5 * radius,
                filled, eta_, dim);
   error->one(FLERR, "Fix sph/godunov: smoothing length {} of atom {} needs a kernel support of "
              "{} > cutoff {}: it has {} neighbours inside the support the cutoff allows, where a "
              "filled neighbourhood holds about {:.0f} (eta {}, {}d); an expanded gas, a free "
              "surface or a single layer makes h grow: raise the cutoff of fix sph/godunov (to "
-             "{} at least)", h_needed, atom->tag[i], h_needed * Kernel::support * mutual_factor_,
+             "{} at least), or hold such atoms at the largest h the cutoff allows (hcap yes)",
+             h_needed, atom->tag[i], h_needed * Kernel::support * mutual_factor_,
              cutoff_, neighbours, filled, eta_, dim, h_needed * Kernel::support * mutual_factor_);
 }
 
