@@ -240,3 +240,46 @@ def test_ring_in_gravity_keeps_kinetic_potential_and_internal_energy(tmp_path):
     assert abs(coarse) < 1.0e-5 and 3.8 < coarse / fine < 4.2
     assert 7.8e-3 < heat < 7.9e-3
     assert -2.5e-2 < euler < -2.2e-2
+
+
+def test_orbit_in_3d_is_the_2d_orbit_turned():
+    # A circular orbit in 3D in the plane of x and (y + z)/sqrt 2, about a mass at (0.5, -1, 2):
+    # after 400 steps it is where the 2D orbit ends, turned into that plane, to round-off
+    # (measured 1.2e-14: 400 steps of coordinates offset by the mass's position)
+    dt = kepler_period(1.0) / 400
+    lmp = fresh()
+    lmp.commands_string(f"""
+        units lj
+        dimension 3
+        boundary f f f
+        atom_style atomic
+        region box block -3 4 -4 2 -1 5
+        create_box 1 box
+        mass 1 1e-3
+        create_atoms 1 single 1.5 -1 2
+        velocity all set 0 {np.sqrt(0.5)} {np.sqrt(0.5)}
+        timestep {dt}
+        fix star all sph/godunov/gravity 1.0 0.5 -1 2
+        pair_style zero 0.5
+        pair_coeff * *
+        fix i all nve
+        run 400
+    """)
+    x = np.array(lmp.numpy.extract_atom("x")[0]) - np.array([0.5, -1.0, 2.0])
+    lmp.close()
+    flat = BOX + f"""
+        create_atoms 1 single 1.0 0 0
+        velocity all set 0 1.0 0
+        timestep {dt}
+        fix star all sph/godunov/gravity 1.0 0 0 0
+        pair_style zero 0.5
+        pair_coeff * *
+        fix i all nve
+        run 400
+    """
+    lmp = fresh()
+    lmp.commands_string(flat)
+    x2 = np.array(lmp.numpy.extract_atom("x")[0][:2])
+    lmp.close()
+    turned = np.array([x2[0], x2[1] * np.sqrt(0.5), x2[1] * np.sqrt(0.5)])
+    assert np.abs(x - turned).max() < 3e-14
