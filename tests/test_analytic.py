@@ -91,3 +91,16 @@ def test_two_layers_equal_viscosity_is_the_symmetric_erfc():
 def test_two_layer_time_is_eq39():
     assert two_layer_time(0.1, 0.2) == pytest.approx(1.25)
     assert two_layer_time(0.5, 0.1) == pytest.approx(0.5)
+
+
+def test_kepler_orbit_keeps_energy_and_angular_momentum_and_closes():
+    # the two-body orbit of kepler_orbit: energy -GM/(2a) and L_z sqrt(GM a (1 - e^2)) at every
+    # time (measured 1.8e-15 and 4.4e-16), back at periapsis after one period (y 2.5e-16)
+    from sphgodunov.analytic import kepler_orbit, kepler_period
+    a, e = 1.3, 0.6
+    t = np.linspace(0.0, kepler_period(a), 97)
+    x, y, vx, vy = kepler_orbit(t, a, e)
+    energy = 0.5 * (vx ** 2 + vy ** 2) - 1.0 / np.hypot(x, y)
+    assert np.abs(energy / (-0.5 / a) - 1.0).max() < 5e-15
+    assert np.abs((x * vy - y * vx) / np.sqrt(a * (1 - e * e)) - 1.0).max() < 1e-14
+    assert abs(x[-1] - a * (1 - e)) < 1e-15 and abs(y[-1]) < 1e-15
