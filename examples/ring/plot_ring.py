@@ -51,7 +51,7 @@ def main():
             ax.scatter(snap["x"], snap["y"], c=snap["d_rho"], s=0.3, vmin=0.0, vmax=0.75)
             ax.set_aspect("equal"), ax.set_xlim(-1.6, 1.6), ax.set_ylim(-1.6, 1.6)
             ax.set_title(f"tau = {tau:g}", fontsize=8)
-        save(fig, args.map)
+        save(fig, args.map, dpi=70)
 
 
 if __name__ == "__main__":
