@@ -9,12 +9,12 @@ import os
 import numpy as np
 import pytest
 
-from conftest import EXAMPLES, run_lmp
+from conftest import EXAMPLES, per_atom, run_lmp
 from lammps import lammps
 from sphgodunov.analytic import ring_radial_velocity, ring_surface_density
 from sphgodunov.axisymmetric import numbers, spread_ring
 from sphgodunov.couette import read_dump
-from sphgodunov.disc import viscous_ring, write_data
+from sphgodunov.disc import create_atoms, viscous_ring, write_data
 from sphgodunov.ring import score, snapshots
 
 INPUT = os.path.join(EXAMPLES, "ring", "in.ring")
@@ -78,6 +78,48 @@ def test_full_axisymmetric_equations_tend_to_eq_42_as_nu_falls():
         assert abs(numbers(r, sigma, 0.054, nu)["nu_fit"] / nu - ratio) < 0.003
     r, sigma = spread_ring(3e-4, [0.054])[0.054]
     assert abs(numbers(r, sigma, 0.054, 3e-4)["peak_r"] - 0.9792) < 0.0012
+
+
+def test_python_interface_gives_the_data_file_s_ring(tmp_path):
+    # The ring made by create_atoms in a running instance and read from the data file: the same
+    # positions and velocities (to the 16 digits the file writes) and mass, and after run 0 the
+    # same summation density to round-off (measured 7.8e-15 of values up to 0.7)
+    ring = viscous_ring(2000)
+    write_data(str(tmp_path / "ring.data"), ring)
+    common = """
+        fix sph all sph/godunov cutoff 0.42 hcap yes
+        pair_style sph/viscous/double-sum
+        pair_coeff * * 3e-3
+        run 0
+    """
+    from_file = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    from_file.commands_string(f"""
+        units lj
+        dimension 2
+        boundary s s p
+        atom_style atomic
+        comm_modify vel yes
+        read_data {tmp_path / 'ring.data'}
+    """ + common)
+    live = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    half = np.abs(np.concatenate([ring["x"], ring["y"]])).max() + 0.5
+    live.commands_string(f"""
+        units lj
+        dimension 2
+        boundary s s p
+        atom_style atomic
+        comm_modify vel yes
+        region box block {-half} {half} {-half} {half} -0.5 0.5 units box
+        create_box 1 box
+    """)
+    create_atoms(live, ring)
+    live.commands_string(common)
+    for name, bound in (("x", 1e-15), ("v", 1e-15), ("d_rho", 2e-14)):
+        a, b = (per_atom(instance, name) for instance in (from_file, live))
+        assert np.abs(a - b).max() < bound, name
+    assert from_file.extract_global("natoms") == live.extract_global("natoms") == 2000
+    from_file.close()
+    live.close()
 
 
 def run_ring(tmp_path, name, nu=NU, viscous="double-sum", nprocs=1, tauend=0.054):

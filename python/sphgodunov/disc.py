@@ -2,7 +2,8 @@
 """Initial conditions of 2D rings and discs about a point mass (docs/disc.md), written as a
 LAMMPS data file for atom_style atomic: equal-mass particles on concentric rings that follow a
 surface density Sigma(r), in Keplerian rotation with the pressure correction of an isothermal
-gas, and an optional radial velocity (the viscous ring's eq. 43).
+gas, and an optional radial velocity (the viscous ring's eq. 43); or added to a running
+LAMMPS instance through its Python interface (create_atoms).
 
 usage: python -m sphgodunov.disc ring --out ring.data [--particles 10410] [--tau 0.016]
                                       [--nu 3e-3] [--cs 0.01]
@@ -106,6 +107,18 @@ def write_data(path, particles, margin=0.5, title="SPH-GODUNOV disc"):
               for k in range(len(x))]
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
+
+
+def create_atoms(lmp, particles, atom_type=1):
+    """Add the particles to a running LAMMPS instance (the Python interface): positions and
+    velocities of type atom_type, with that type's mass set to m. The box must hold them (the
+    data file's box: margin 0.5 beyond the outermost particle)."""
+    n = len(particles["x"])
+    zeros = np.zeros(n)
+    x = np.column_stack([particles["x"], particles["y"], zeros]).ravel()
+    v = np.column_stack([particles["vx"], particles["vy"], zeros]).ravel()
+    lmp.create_atoms(n, None, [atom_type] * n, x.tolist(), v.tolist())
+    lmp.command(f"mass {atom_type} {particles['m']:.16g}")
 
 
 def main(argv=None):
