@@ -56,6 +56,22 @@ def lattice_commands(n, *, eta=1.0, kernel="gaussian", mutual=True, dims=2, marg
     """
 
 
+def ring_commands(particles, tmp_path, name="ring"):
+    """Input commands that read the particles of sphgodunov.disc (a ring or disc about a point
+    mass) from a data file in tmp_path into a 2D box shrink-wrapped in x and y."""
+    from sphgodunov.disc import write_data
+    data = tmp_path / f"{name}.data"
+    write_data(str(data), particles)
+    return f"""
+        units lj
+        dimension 2
+        boundary s s p
+        atom_style atomic
+        comm_modify vel yes
+        read_data {data}
+    """
+
+
 def periodic_lattice(lmp, n, **options):
     """n^d particles at the cell centres of a periodic unit box, rho = 1, fix sph/godunov;
     the options of lattice_commands. Returns the spacing."""

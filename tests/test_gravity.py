@@ -8,7 +8,7 @@ import os
 import numpy as np
 import pytest
 
-from conftest import run_lmp
+from conftest import ring_commands, run_lmp
 from lammps import lammps
 from sphgodunov.analytic import kepler_orbit, kepler_period
 
@@ -196,17 +196,9 @@ def test_accretion_is_independent_of_the_number_of_ranks(tmp_path, nprocs):
 def ring_energy_drift(tmp_path, dtmax, external):
     """A 2000-particle viscous ring (ideal gas, GSPH + double sum, GM = 1) to t = 1: the
     relative change of ke + pe + sum m u, and the internal energy gained."""
-    from sphgodunov.disc import viscous_ring, write_data
-    data = tmp_path / "ring.data"
-    write_data(str(data), viscous_ring(2000))
+    from sphgodunov.disc import viscous_ring
     lmp = fresh()
-    lmp.commands_string(f"""
-        units lj
-        dimension 2
-        boundary s s p
-        atom_style atomic
-        comm_modify vel yes
-        read_data {data}
+    lmp.commands_string(ring_commands(viscous_ring(2000), tmp_path) + f"""
         neighbor 0.01 bin
         neigh_modify one 5000 page 50000
         fix sph all sph/godunov cutoff {3.0 * np.sqrt(2.0) * 0.1} hcap yes

@@ -9,7 +9,7 @@ import os
 import numpy as np
 import pytest
 
-from conftest import EXAMPLES, per_atom, run_lmp
+from conftest import EXAMPLES, per_atom, ring_commands, run_lmp
 from lammps import lammps
 from sphgodunov.analytic import ring_radial_velocity, ring_surface_density
 from sphgodunov.axisymmetric import numbers, spread_ring
@@ -85,7 +85,6 @@ def test_python_interface_gives_the_data_file_s_ring(tmp_path):
     # positions and velocities (to the 16 digits the file writes) and mass, and after run 0 the
     # same summation density to round-off (measured 7.8e-15 of values up to 0.7)
     ring = viscous_ring(2000)
-    write_data(str(tmp_path / "ring.data"), ring)
     common = """
         fix sph all sph/godunov cutoff 0.42 hcap yes
         pair_style sph/viscous/double-sum
@@ -93,14 +92,7 @@ def test_python_interface_gives_the_data_file_s_ring(tmp_path):
         run 0
     """
     from_file = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
-    from_file.commands_string(f"""
-        units lj
-        dimension 2
-        boundary s s p
-        atom_style atomic
-        comm_modify vel yes
-        read_data {tmp_path / 'ring.data'}
-    """ + common)
+    from_file.commands_string(ring_commands(ring, tmp_path) + common)
     live = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     half = np.abs(np.concatenate([ring["x"], ring["y"]])).max() + 0.5
     live.commands_string(f"""
@@ -172,16 +164,8 @@ def test_cold_ring_without_viscosity_stays_put(tmp_path):
 def azimuthal_acceleration(tmp_path, pair, particles=10410, hcap=0.06):
     """a_phi of every particle of the tau = 0.016 ring from one evaluation of the pair style
     alone, and the torque of eq. (42), -(3 nu/2) d(Sigma r^1/2)/dr / (Sigma r^2)."""
-    data = tmp_path / "torque.data"
-    write_data(str(data), viscous_ring(particles))
     lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
-    lmp.commands_string(f"""
-        units lj
-        dimension 2
-        boundary s s p
-        atom_style atomic
-        comm_modify vel yes
-        read_data {data}
+    lmp.commands_string(ring_commands(viscous_ring(particles), tmp_path, "torque") + f"""
         fix sph all sph/godunov cutoff {3.0 * np.sqrt(2.0) * hcap} hcap yes
         pair_style {pair}
         pair_coeff * * {NU}
