@@ -29,6 +29,16 @@ SETUPS = {
     "one atom": RANDOM_ATOMS.replace("create_atoms 1 random 20 4711 box",
                                      "create_atoms 1 single 0.5 0.5 0").replace("mass 1 1.0",
                                                                                  "mass 1 0.0039"),
+    "bonded": """
+        units lj
+        dimension 2
+        boundary f f p
+        atom_style bond
+        region box block 0 1 0 1 -0.5 0.5
+        create_box 1 box bond/types 1 extra/bond/per/atom 1
+        create_atoms 1 random 20 4711 box
+        mass 1 1.0
+    """,
     "two types": """
         units lj
         dimension 2
@@ -159,6 +169,9 @@ ERRORS = [
     ("box", "fix g all sph/godunov/gravity 1.0 0 0 0 mass 2", "Unknown fix sph/godunov/gravity keyword: mass"),
     ("box", "fix g all sph/godunov/gravity 1.0 0 0 0\npair_style zero 0.1\npair_coeff * *\nrun 0",
      "needs a box that is not periodic in x, y: a point mass has no periodic images"),
+    ("bonded", "fix g all sph/godunov/gravity 1.0 0 0 0 accrete 0.1\npair_style zero 0.1\n"
+               "pair_coeff * *\nbond_style zero\nbond_coeff 1\nrun 0",
+     "accrete needs an atom style without bonds or bonus data (atomic, sphere), not bond"),
     # ---- the smoothing length --------------------------------------------------------
     ("hub", "unfix sph\nfix sph all sph/godunov cutoff 0.27 eta 2.0\n" + VISCOUS + "run 0",
      "raise the cutoff of fix sph/godunov"),
