@@ -8,7 +8,7 @@ import os
 import numpy as np
 import pytest
 
-from conftest import ring_commands, run_lmp
+from conftest import per_atom, ring_commands, run_lmp
 from lammps import lammps
 from sphgodunov.analytic import kepler_orbit, kepler_period
 
@@ -275,3 +275,32 @@ def test_orbit_in_3d_is_the_2d_orbit_turned():
     lmp.close()
     turned = np.array([x2[0], x2[1] * np.sqrt(0.5), x2[1] * np.sqrt(0.5)])
     assert np.abs(x - turned).max() < 3e-14
+
+
+def test_accretion_under_sph_keeps_the_state_and_the_budgets():
+    # The infall with SPH in force (GSPH, isothermal c_s = 0.1, fix sph/godunov/integrate): the
+    # removal moves the per-atom state d_rho, d_u, d_h with the atoms (a run 0 after the run
+    # recomputes h from the positions and finds what the removal carried over), the mass budget
+    # holds to round-off and the atoms are counted. Measured: 236 removed in 300 steps, mass
+    # budget 0. L_z is not a budget to round-off here: the GSPH step (x' = x + dt v +
+    # dt^2/2 a, v' = v + dt a) changes L by dt^2/2 sum m v x a_SPH per step even with central
+    # pair forces; measured -9.3e-4 with accretion and -8.5e-4 for the same infall without it
+    # (3 runs of 100 steps); h after the run 0: identical
+    lmp = fresh()
+    lmp.commands_string(INFALL.replace("fix i all nve", """
+        fix sph all sph/godunov cutoff 0.5 eta 1.2 hcap yes
+        fix i all sph/godunov/integrate
+    """).replace("pair_style zero 0.5\n    pair_coeff * *", """
+        pair_style godunov/sph isothermal 0.1
+        pair_coeff * *""") + "run 0")
+    start = lmp.last_thermo()
+    lmp.command("run 300")
+    end = lmp.last_thermo()
+    assert end["f_star[9]"] == 236 and end["Atoms"] + end["f_star[9]"] == start["Atoms"]
+    assert abs(end["v_budget_m"] / start["v_budget_m"] - 1.0) < 1e-15
+    assert abs(end["v_budget_lz"] / start["v_budget_lz"] - 1.0) < 1.0e-3
+    ids, h_before = per_atom(lmp, "id"), per_atom(lmp, "d_h")
+    lmp.command("run 0")
+    assert np.array_equal(per_atom(lmp, "id"), ids)
+    assert np.abs(per_atom(lmp, "d_h") - h_before).max() < 1e-12
+    lmp.close()
