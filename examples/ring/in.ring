@@ -8,6 +8,7 @@
 #   usage: lmp -in in.ring [-var nu 3e-3] [-var data ring.data] [-var out out]
 #          [-var viscous double-sum|single-sum|none] [-var hcap 0.06] [-var tauend 0.168]
 #          [-var vopts "zigzag 0.1"] [-var order 1] [-var cs 0.03] [-var cvisc 0.03]
+#          [-var soften 0.05] [-var cacc 0.1] [-var external euler]
 #   about 1.5 minutes on one core to tau = 0.168 (docs/disc.md gives what it shows)
 
 # ---- parameters (override with -var NAME VALUE) ----
@@ -19,6 +20,9 @@ variable order   index 2          # GSPH order
 variable hcap    index 0.06       # the largest h the neighbour cutoff covers (99% of the particles
                                   # at tau = 0.016); the sparse tails beyond it keep h = hcap
 variable accrete index 0.2        # particles inside this radius go to the central mass
+variable soften  index 0.0        # Plummer softening length of the central mass
+variable cacc    index 0.25       # the gravity's step limit dt <= cacc sqrt(h/|a|)
+variable external index verlet    # how the gravity kicks: verlet (second order) or euler (first)
 variable eta     index 1.0        # h = eta (m/rho)^(1/2)
 variable tau0    index 0.016      # tau of the initial state
 variable tauend  index 0.168      # run to this tau
@@ -53,9 +57,9 @@ pair_style      hybrid/overlay godunov/sph isothermal ${cs} order ${order} sph/v
 pair_coeff      * * godunov/sph
 pair_coeff      * * sph/viscous/${viscous} ${nu}
 label           pair_done
-fix             star all sph/godunov/gravity 1.0 0 0 0 accrete ${accrete}
+fix             star all sph/godunov/gravity 1.0 0 0 0 accrete ${accrete} soften ${soften} cacc ${cacc}
 fix_modify      star energy yes
-fix             integrate all sph/godunov/integrate cvisc ${cvisc}
+fix             integrate all sph/godunov/integrate cvisc ${cvisc} external ${external}
 
 # ---- output: tau, the step and its limits, the mass, angular momentum and number accreted ----
 variable        tau equal ${tau0}+time/${tnu}
@@ -72,7 +76,7 @@ shell           mkdir ${out}
 variable        tauout index 0.016 0.054 0.168
 label           next_output
 if              "${tauout} > ${tauend}" then "jump SELF done"
-fix             integrate all sph/godunov/integrate cvisc ${cvisc} until $((v_tauout-v_tau0)*v_tnu)
+fix             integrate all sph/godunov/integrate cvisc ${cvisc} external ${external} until $((v_tauout-v_tau0)*v_tnu)
 run             100000000
 write_dump      all custom ${out}/ring_${tauout}.dump id x y vx vy d_rho d_h &
                 modify sort id format float %.16g
