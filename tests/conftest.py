@@ -32,10 +32,11 @@ def expect_error(lmp, commands, message):
 
 
 def lattice_commands(n, *, eta=1.0, kernel="gaussian", mutual=True, dims=2, margin=1.02,
-                     cross=None):
+                     cross=None, lists="cutoff"):
     """Input commands for particles at the cell centres (spacing 1/n, rho = 1) of a periodic box
     of 1 x 1 (x 1), or 1 x (cross/n)^(d-1), and fix sph/godunov with the neighbour radius of the
-    mutually smoothed kernel times margin."""
+    mutually smoothed kernel times margin; lists support reads the particles as atom_style
+    sphere (each of mass dx^d)."""
     dx = 1.0 / n
     support = 3.0 if kernel == "gaussian" else 2.0
     rc = support * (np.sqrt(2.0) if mutual else 1.0) * eta * dx * margin
@@ -44,29 +45,29 @@ def lattice_commands(n, *, eta=1.0, kernel="gaussian", mutual=True, dims=2, marg
         units lj
         dimension {dims}
         boundary p p p
-        atom_style atomic
+        atom_style {'atomic' if lists == 'cutoff' else 'sphere'}
         comm_modify vel yes
         lattice {'sq' if dims == 2 else 'sc'} {1.0 / dx ** dims} origin 0.5 0.5 {0.0 if dims == 2 else 0.5}
         region box block 0 1 0 {side} {'-0.5 0.5' if dims == 2 else f'0 {side}'} units box
         create_box 1 box
         create_atoms 1 box
-        mass 1 {dx ** dims}
+        {f'mass 1 {dx ** dims}' if lists == 'cutoff' else f'set type 1 mass {dx ** dims}'}
         neighbor {0.3 * dx} bin
-        fix sph all sph/godunov cutoff {rc} eta {eta} kernel {kernel} mutual {'yes' if mutual else 'no'}
+        fix sph all sph/godunov cutoff {rc} eta {eta} kernel {kernel} mutual {'yes' if mutual else 'no'} lists {lists}
     """
 
 
-def ring_commands(particles, tmp_path, name="ring"):
+def ring_commands(particles, tmp_path, name="ring", atom_style="atomic"):
     """Input commands that read the particles of sphgodunov.disc (a ring or disc about a point
     mass) from a data file in tmp_path into a 2D box shrink-wrapped in x and y."""
     from sphgodunov.disc import write_data
     data = tmp_path / f"{name}.data"
-    write_data(str(data), particles)
+    write_data(str(data), particles, atom_style=atom_style)
     return f"""
         units lj
         dimension 2
         boundary s s p
-        atom_style atomic
+        atom_style {atom_style}
         comm_modify vel yes
         read_data {data}
     """

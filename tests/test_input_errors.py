@@ -178,6 +178,12 @@ ERRORS = [
     ("one atom", "fix sph all sph/godunov cutoff 0.27\n" + VISCOUS + "run 0",
      "atom 1 is isolated: 0 neighbours inside radius"),
     ("hub", "fix sph2 all sph/godunov cutoff 0.1 hcap often", "Expected boolean parameter instead of 'often'"),
+    # ---- neighbour lists that follow each support ------------------------------------
+    ("box", "fix sph all sph/godunov cutoff 0.27 lists support",
+     "lists support sizes each atom's neighbour list by a per-atom radius, which atom style "
+     "atomic lacks: use atom_style sphere"),
+    ("box", "fix sph all sph/godunov cutoff 0.27 lists own", "lists must be cutoff or support, not own"),
+    ("box", "fix sph all sph/godunov cutoff 0.27 margin 0", "margin must be in (0, 1], not 0"),
 ]
 
 

@@ -117,7 +117,8 @@ def test_python_interface_gives_the_data_file_s_ring(tmp_path):
 def run_ring(tmp_path, name, nu=NU, viscous="double-sum", nprocs=1, tauend=0.054):
     """The example input on a 2000-particle ring; returns its snapshots."""
     data = tmp_path / f"{name}.data"
-    write_data(str(data), viscous_ring(2000, nu=nu if viscous != "none" else 0.0))
+    write_data(str(data), viscous_ring(2000, nu=nu if viscous != "none" else 0.0),
+               atom_style="sphere")
     out = tmp_path / name
     args = ["-in", INPUT, "-nocite", "-log", str(tmp_path / f"{name}.log"), "-screen", "none",
             "-var", "data", str(data), "-var", "out", str(out), "-var", "nu", str(nu),

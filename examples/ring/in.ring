@@ -4,11 +4,12 @@
 #   Keplerian rotation; a cold isothermal gas (c_s = 0.01, Mach 100 at r0) so that pressure
 #   does not spread it; GSPH hydrodynamics with the shear viscosity of the double sum.
 #   make the particles first (docs/disc.md):
-#     python -m sphgodunov.disc ring --out ring.data --particles 10410 --nu 3e-3 --cs 0.01
+#     python -m sphgodunov.disc ring --out ring.data --particles 10410 --nu 3e-3 --cs 0.01 \
+#         --atom-style sphere
 #   usage: lmp -in in.ring [-var nu 3e-3] [-var data ring.data] [-var out out]
 #          [-var viscous double-sum|single-sum|none] [-var hcap 0.06] [-var tauend 0.168]
 #          [-var vopts "zigzag 0.1"] [-var order 1] [-var cs 0.03] [-var cvisc 0.03]
-#          [-var soften 0.05] [-var cacc 0.1] [-var external euler]
+#          [-var soften 0.05] [-var cacc 0.1] [-var external euler] [-var lists cutoff]
 #   about 1.5 minutes on one core to tau = 0.168 (docs/disc.md gives what it shows)
 
 # ---- parameters (override with -var NAME VALUE) ----
@@ -23,6 +24,8 @@ variable accrete index 0.2        # particles inside this radius go to the centr
 variable soften  index 0.0        # Plummer softening length of the central mass
 variable cacc    index 0.25       # the gravity's step limit dt <= cacc sqrt(h/|a|)
 variable external index verlet    # how the gravity kicks: verlet (second order) or euler (first)
+variable lists   index support    # neighbour lists that follow each particle's support, or one
+                                  # cutoff for all (docs/disc.md, "Cost")
 variable eta     index 1.0        # h = eta (m/rho)^(1/2)
 variable tau0    index 0.016      # tau of the initial state
 variable tauend  index 0.168      # run to this tau
@@ -38,13 +41,18 @@ variable tnu     equal 1.0/(12.0*${nu})   # t per unit tau (eq. 40); with viscou
 units           lj
 dimension       2
 boundary        s s p
-atom_style      atomic
+atom_style      sphere            # the per-atom radius that lists support sets
 comm_modify     vel yes
 read_data       ${data}
-neighbor        $(0.1*v_hcap) bin
-neigh_modify    every 1 delay 0 check yes one 10000 page 100000   # up to thousands within the cutoff
+# the ring turns by more than the skin every step, so the lists are made every step anyway and
+# a thin skin keeps them short; neighbor multi bins the particles by their reach, in geometric
+# intervals of the diameter 2 radius up to twice the cutoff (docs/fix_sph_godunov.rst)
+neighbor        $(0.02*v_hcap) multi
+neigh_modify    every 1 delay 0 check yes one 10000 page 100000 &
+                collection/interval 6 $(0.25*v_rc) $(0.32*v_rc) $(0.4*v_rc) $(0.6*v_rc) &
+                $(1.0*v_rc) $(2.0*v_rc)
 
-fix             sph all sph/godunov cutoff ${rc} eta ${eta} hcap yes
+fix             sph all sph/godunov cutoff ${rc} eta ${eta} hcap yes lists ${lists}
 # the pair styles of the chosen viscosity (labels: LAMMPS's if compares no strings with '-')
 jump            SELF pair_${viscous}
 label           pair_none
@@ -67,7 +75,7 @@ variable        lz_atom atom mass*(x*vy-y*vx)      # angular momentum about the 
 compute         spin all reduce sum v_lz_atom
 variable        lz equal c_spin
 thermo_style    custom step time v_tau dt f_integrate[2] f_integrate[3] f_integrate[6] &
-                atoms pe ke v_lz f_star[1] f_star[7] f_star[9] f_sph[4]
+                atoms pe ke v_lz f_star[1] f_star[7] f_star[9] f_sph[4] f_sph[5] f_sph[6] f_sph[7]
 thermo_modify   norm no
 thermo          100
 shell           mkdir ${out}

@@ -8,7 +8,7 @@ top="$(cd "$(dirname "$0")/../.." && pwd)"
 bash "$top/tools/setup.sh"
 cd "$top/examples/ring"
 "$top/.venv/bin/python" -m sphgodunov.disc ring --out ring.data --particles "${PARTICLES:-10410}" \
-  --nu "${NU:-3e-3}"
+  --nu "${NU:-3e-3}" --atom-style sphere
 "$top/.venv/bin/mpirun" -np "${NP:-1}" "$top/.venv/bin/lmp" -in in.ring -log log.ring \
   -var nu "${NU:-3e-3}" -var data ring.data -var out out
 "$top/.venv/bin/python" plot_ring.py --out out --nu "${NU:-3e-3}" --png ring.png --map ring_map.png

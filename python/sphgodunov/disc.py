@@ -92,18 +92,28 @@ def viscous_ring(n_particles=10410, tau=0.016, nu=3e-3, cs=0.01, gm=1.0, mass=1.
             "m": m, "mass_dropped": dropped}
 
 
-def write_data(path, particles, margin=0.5, title="SPH-GODUNOV disc"):
-    """A LAMMPS data file (atom_style atomic, one type of mass m, 2D) with Atoms and Velocities;
-    the box reaches margin beyond the outermost particle."""
+def write_data(path, particles, margin=0.5, title="SPH-GODUNOV disc", atom_style="atomic"):
+    """A LAMMPS data file (one type, 2D) with Atoms and Velocities; the box reaches margin
+    beyond the outermost particle. atom_style atomic gives the type the mass m; sphere (for
+    `fix sph/godunov lists support`, which sets the radius itself) gives each atom diameter 1
+    and the density 6 m / pi of a sphere of mass m, as LAMMPS reads it in 2D and 3D alike."""
+    if atom_style not in ("atomic", "sphere"):
+        raise ValueError(f"atom_style must be atomic or sphere, not {atom_style}")
     x, y = particles["x"], particles["y"]
     half = np.abs(np.concatenate([x, y])).max() + margin
     lines = [f"# {title}", "", f"{len(x)} atoms", "1 atom types", "",
              f"{-half:.16g} {half:.16g} xlo xhi", f"{-half:.16g} {half:.16g} ylo yhi",
-             "-0.5 0.5 zlo zhi", "", "Masses", "", f"1 {particles['m']:.16g}", "",
-             "Atoms # atomic", ""]
-    lines += [f"{k + 1} 1 {x[k]:.16g} {y[k]:.16g} 0" for k in range(len(x))]
+             "-0.5 0.5 zlo zhi", ""]
+    if atom_style == "atomic":
+        lines += ["Masses", "", f"1 {particles['m']:.16g}", "", "Atoms # atomic", ""]
+        lines += [f"{k + 1} 1 {x[k]:.16g} {y[k]:.16g} 0" for k in range(len(x))]
+    else:
+        density = 6.0 * particles["m"] / np.pi
+        lines += ["Atoms # sphere", ""]
+        lines += [f"{k + 1} 1 1 {density:.17g} {x[k]:.16g} {y[k]:.16g} 0" for k in range(len(x))]
+    spin = " 0 0 0" if atom_style == "sphere" else ""
     lines += ["", "Velocities", ""]
-    lines += [f"{k + 1} {particles['vx'][k]:.16g} {particles['vy'][k]:.16g} 0"
+    lines += [f"{k + 1} {particles['vx'][k]:.16g} {particles['vy'][k]:.16g} 0{spin}"
               for k in range(len(x))]
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
@@ -129,9 +139,12 @@ def main(argv=None):
     parser.add_argument("--tau", type=float, default=0.016)
     parser.add_argument("--nu", type=float, default=3e-3)
     parser.add_argument("--cs", type=float, default=0.01)
+    parser.add_argument("--atom-style", choices=["atomic", "sphere"], default="atomic",
+                        help="sphere for fix sph/godunov lists support")
     args = parser.parse_args(argv)
     ring = viscous_ring(args.particles, args.tau, args.nu, args.cs)
-    write_data(args.out, ring, title=f"viscous ring, tau {args.tau}, nu {args.nu}, cs {args.cs}")
+    write_data(args.out, ring, title=f"viscous ring, tau {args.tau}, nu {args.nu}, cs {args.cs}",
+               atom_style=args.atom_style)
     print(f"wrote {args.out}: {len(ring['x'])} particles of mass {ring['m']:.6g}, "
           f"{ring['mass_dropped']:.2e} of the mass left out")
 

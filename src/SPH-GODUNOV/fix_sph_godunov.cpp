@@ -43,6 +43,7 @@ static constexpr int GRADIENT_COMPONENTS = 9;
 FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kernel_(KernelKind::Gaussian), cutoff_(0.0), eta_(1.0),
     mutual_factor_(std::sqrt(2.0)), htol_(1.0e-6), hiter_max_(50), frozen_groupbit_(0), hcap_(false),
+    support_lists_(false), margin_(0.05), half_least_reach_(0.0), lists_before_h_(false),
     index_rho_(-1), index_u_(-1), index_h_(-1), sph_force_(nullptr), energy_rate_(nullptr),
     velocity_gradient_(nullptr), density_gradient_(nullptr), pressure_gradient_(nullptr),
     pressure_(nullptr), sound_speed_(nullptr), gradient_requested_(false),
@@ -52,7 +53,7 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     nmax_density_gradient_(0), nmax_pressure_gradient_(0), nmax_hydro_(0),
     comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), viscous_scale_local_(0.0),
     signal_scale_local_(0.0), last_iterations_(0), last_passes_(0), last_iterated_(0),
-    last_capped_(0), centring_dt_(0.0)
+    last_capped_(0), last_outgrown_(0), centring_dt_(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sph_godunov);
   if (igroup != 0) error->all(FLERR, "Fix sph/godunov must use group all, not {}", arg[1]);
@@ -86,6 +87,17 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
       if (hiter_max_ < 1) error->all(FLERR, "Fix sph/godunov hiter must be >= 1, not {}", value);
     } else if (key == "hcap") {
       hcap_ = utils::logical(FLERR, value, false, lmp);
+    } else if (key == "lists") {
+      if (strcmp(value, "support") == 0)
+        support_lists_ = true;
+      else if (strcmp(value, "cutoff") == 0)
+        support_lists_ = false;
+      else
+        error->all(FLERR, "Fix sph/godunov lists must be cutoff or support, not {}", value);
+    } else if (key == "margin") {
+      margin_ = utils::numeric(FLERR, value, false, lmp);
+      if (margin_ <= 0.0 || margin_ > 1.0)
+        error->all(FLERR, "Fix sph/godunov margin must be in (0, 1], not {}", value);
     } else {
       error->all(FLERR, "Unknown fix sph/godunov keyword: {}", key);
     }
@@ -113,8 +125,18 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
                    "lattice is off by more than 0.7% there; use eta >= 1", eta_,
                    1.4 * self_only_eta);
 
+  if (support_lists_ && !atom->radius_flag)
+    error->all(FLERR, "Fix sph/godunov lists support sizes each atom's neighbour list by a "
+               "per-atom radius, which atom style {} lacks: use atom_style sphere (its diameter "
+               "and density give the mass; the hub sets the radius), or lists cutoff",
+               atom->get_style());
+  if (support_lists_) {
+    force_reneighbor = 1;    // a smoothing length that outgrows its list asks for a new one
+    next_reneighbor = -1;
+  }
+
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 7;
   global_freq = 1;
   extvector = 0;
   peratom_flag = 1;
@@ -143,7 +165,7 @@ FixSPHGodunov::~FixSPHGodunov()
 
 int FixSPHGodunov::setmask()
 {
-  return PRE_FORCE | PRE_REVERSE;
+  return PRE_FORCE | PRE_REVERSE | (support_lists_ ? PRE_EXCHANGE | POST_NEIGHBOR : 0);
 }
 
 /* ----------------------------------------------------------------------
@@ -256,7 +278,11 @@ void FixSPHGodunov::init()
     error->all(FLERR, "Fix sph/godunov requires ghost velocities: use comm_modify vel yes");
   if (!force->pair) error->all(FLERR, "Fix sph/godunov requires a pair style of SPH-GODUNOV");
   collect_requests();    // the SPH styles' cutoff is this fix's, so the pair cutoff covers it
-  neighbor->add_request(this, NeighConst::REQ_FULL);
+  // lists support: a size-based half list without newton, from which the hub trims its own
+  if (support_lists_)
+    neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_NEWTON_OFF);
+  else
+    neighbor->add_request(this, NeighConst::REQ_FULL);
 }
 
 /* ----------------------------------------------------------------------
@@ -308,6 +334,183 @@ void FixSPHGodunov::init_list(int, NeighList *ptr)
 }
 
 /* ----------------------------------------------------------------------
+   lists support: before every neighbour-list build, the radius of each atom
+   is set so that LAMMPS's size-based lists (r < radius_i + radius_j + skin)
+   hold every pair that the kernel sums need until the next build
+   (docs/design.md, "Lists that follow each support"):
+     reach  W_i = min(cutoff, (1 + margin) s h_i mutual)
+     radius_i = W_i - W_min / 2           (W_min the least reach of all atoms)
+   so radius_i + radius_j >= max(W_i, W_j) for every pair; an atom whose
+   support grows past its reach asks for the next build
+------------------------------------------------------------------------- */
+
+void FixSPHGodunov::setup_pre_exchange()
+{
+  if (support_lists_) size_lists_to_supports();
+}
+
+void FixSPHGodunov::pre_exchange()
+{
+  size_lists_to_supports();
+}
+
+void FixSPHGodunov::size_lists_to_supports()
+{
+  const double *h = smoothing_length();
+  double *radius = atom->radius;
+  const int nlocal = atom->nlocal;
+  double support = 0.0;
+  SPHGodunov::with_kernel(kernel_, domain->dimension,
+                          [&](auto kernel) { support = decltype(kernel)::support; });
+  const double scale = (1.0 + margin_) * support * mutual_factor_;
+  // an atom without a smoothing length yet (a new run) may need the whole cutoff; its list is
+  // made again once h is known
+  double local[2] = {cutoff_, 0.0}, global[2];
+  for (int i = 0; i < nlocal; ++i) {
+    radius[i] = h[i] > 0.0 ? std::min(cutoff_, scale * h[i]) : cutoff_;
+    local[0] = std::min(local[0], radius[i]);
+    if (!(h[i] > 0.0)) local[1] = -1.0;
+  }
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, world);
+  half_least_reach_ = 0.5 * global[0];
+  lists_before_h_ = global[1] < 0.0;
+  for (int i = 0; i < nlocal; ++i) radius[i] -= half_least_reach_;
+}
+
+/* ----------------------------------------------------------------------
+   lists support, after every build: two lists trimmed from LAMMPS's
+   size-based half list (newton off: a pair of two owned atoms once, a pair
+   with a ghost once on each of the two ranks; half the pairs of a full
+   list to build), each holding what can be needed before the next build
+   (an atom moves less than skin/2 and its support stays inside its reach W):
+     full_: for each owned atom, j with r < W_i / mutual + skin, both
+            directions of a pair of owned atoms (W(r, h_i): density, gradients)
+     half_: each pair once, r < max(W_i, W_j) + skin (the pair terms, which
+            use F(r, mutual h_i) and F(r, mutual h_j)); a pair with a ghost is
+            kept by the rank whose owned atom is further down in z, y, x, as
+            LAMMPS's newton-on half lists do
+------------------------------------------------------------------------- */
+
+void FixSPHGodunov::setup_post_neighbor()
+{
+  post_neighbor();
+}
+
+void FixSPHGodunov::post_neighbor()
+{
+  trim_lists();
+}
+
+void FixSPHGodunov::trim_lists()
+{
+  double **x = atom->x;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const double skin = neighbor->skin;
+  const int inum = list_->inum;
+  const int *ilist = list_->ilist;
+  size_t total = 0;
+  for (int ii = 0; ii < inum; ++ii) total += list_->numneigh[ilist[ii]];
+  for (TrimmedList *trimmed : {&full_, &half_}) {
+    trimmed->ilist.assign(ilist, ilist + inum);
+    trimmed->numneigh.assign(nall, 0);
+    trimmed->firstneigh.resize(nall);
+  }
+  half_.neighbours.resize(std::max(half_.neighbours.size(), total));
+  pair_rsq_.resize(std::max(pair_rsq_.size(), total));
+  reach_.resize(nall);
+  for (int i = 0; i < nall; ++i) reach_[i] = list_reach(i);
+  auto own_sq = [&](int i) {
+    const double own = reach_[i] / mutual_factor_ + skin;
+    return own * own;
+  };
+
+  // pass 1: the half list, the squared distances, the length of each full row
+  int *half = half_.neighbours.data();
+  int *full_count = full_.numneigh.data();
+  size_t entry = 0;
+  for (int ii = 0; ii < inum; ++ii) {
+    const int i = ilist[ii];
+    const double *xi = x[i];
+    const double own_i = own_sq(i);
+    int *half_row = half;
+    const int *jlist = list_->firstneigh[i];
+    for (int jj = 0; jj < list_->numneigh[i]; ++jj, ++entry) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double *xj = x[j];
+      const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      pair_rsq_[entry] = rsq;
+      full_count[i] += rsq < own_i;
+      if (j < nlocal) full_count[j] += rsq < own_sq(j);
+      const bool mine = j < nlocal ||
+          xj[2] > xi[2] || (xj[2] == xi[2] && (xj[1] > xi[1] || (xj[1] == xi[1] && xj[0] > xi[0])));
+      const double pair = std::max(reach_[i], reach_[j]) + skin;
+      if (mine && rsq < pair * pair) *half++ = j;
+    }
+    half_.firstneigh[i] = half_row;
+    half_.numneigh[i] = static_cast<int>(half - half_row);
+  }
+
+  // pass 2: the full rows, filled from both ends of each pair
+  size_t full_total = 0;
+  for (int ii = 0; ii < inum; ++ii) full_total += full_count[ilist[ii]];
+  full_.neighbours.resize(std::max(full_.neighbours.size(), full_total));
+  int *next = full_.neighbours.data();
+  for (int ii = 0; ii < inum; ++ii) {
+    const int i = ilist[ii];
+    full_.firstneigh[i] = next;
+    next += full_count[i];
+    full_count[i] = 0;    // counts again while filling
+  }
+  entry = 0;
+  for (int ii = 0; ii < inum; ++ii) {
+    const int i = ilist[ii];
+    const double own_i = own_sq(i);
+    const int *jlist = list_->firstneigh[i];
+    for (int jj = 0; jj < list_->numneigh[i]; ++jj, ++entry) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double rsq = pair_rsq_[entry];
+      if (rsq < own_i) full_.firstneigh[i][full_count[i]++] = j;
+      if (j < nlocal && rsq < own_sq(j)) full_.firstneigh[j][full_count[j]++] = i;
+    }
+  }
+}
+
+FixSPHGodunov::NeighbourView FixSPHGodunov::full_neighbours() const
+{
+  if (support_lists_) return full_.view();
+  return {list_->inum, list_->ilist, list_->numneigh, list_->firstneigh};
+}
+
+/// the largest kernel support that atom i's list covers (owned or ghost)
+double FixSPHGodunov::list_reach(int i) const
+{
+  return support_lists_ ? atom->radius[i] + half_least_reach_ : cutoff_;
+}
+
+/// lists support: a list is built for the next step if a support came within half the margin
+/// of its reach, or if the lists were made before h was known (every rank must agree, so one
+/// reduction)
+void FixSPHGodunov::request_rebuild_if_outgrown()
+{
+  const double *h = smoothing_length();
+  double support = 0.0;
+  SPHGodunov::with_kernel(kernel_, domain->dimension,
+                          [&](auto kernel) { support = decltype(kernel)::support; });
+  const double scale = (1.0 + 0.5 * margin_) * support * mutual_factor_;
+  int outgrown = last_outgrown_ > 0 || lists_before_h_;
+  lists_before_h_ = false;
+  for (int i = 0; i < atom->nlocal && !outgrown; ++i) {
+    const double reach = list_reach(i);
+    outgrown = reach < cutoff_ && scale * h[i] > reach;
+  }
+  int any = 0;
+  MPI_Allreduce(&outgrown, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any) next_reneighbor = update->ntimestep + 1;
+}
+
+/* ----------------------------------------------------------------------
    the first force evaluation of a run; with time-centred states, the step
    they look ahead with is the integrator's: the length of its last step,
    or, before it took one, the step it plans from a dry force evaluation
@@ -350,6 +553,7 @@ void FixSPHGodunov::pre_force(int)
   const int nall = atom->nlocal + atom->nghost;
 
   SPHGodunov::with_kernel(kernel_, dim, [&](auto kernel) { compute_density(kernel); });
+  if (support_lists_) request_rebuild_if_outgrown();
   comm_stage_ = CommStage::DensityAndSmoothing;
   comm->forward_comm(this, pressure_source_ ? 3 : 2);
 
@@ -480,12 +684,13 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
   const double inv_dim = 1.0 / dim;
   const double hmax = cutoff_ / (Kernel::support * mutual_factor_);
 
-  const int inum = list_->inum;
-  int *ilist = list_->ilist;
-  int *numneigh = list_->numneigh;
-  int **firstneigh = list_->firstneigh;
+  const NeighbourView neighbours = full_neighbours();
+  const int inum = neighbours.inum;
+  const int *ilist = neighbours.ilist;
+  const int *numneigh = neighbours.numneigh;
+  int *const *firstneigh = neighbours.firstneigh;
   last_iterations_ = 0;
-  bigint passes = 0, iterated = 0, capped = 0;
+  bigint passes = 0, iterated = 0, capped = 0, outgrown = 0;
 
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
@@ -503,6 +708,10 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
       continue;
     }
 
+    // with lists support an atom's list covers h up to its own reach, with lists cutoff hmax
+    const double hlimit = support_lists_ ? std::min(hmax, list_reach(i) / (Kernel::support *
+                                                                        mutual_factor_)) : hmax;
+    const bool list_limited = hlimit < hmax;
     const double *xi = x[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -524,7 +733,7 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
       }
     };
     auto density_at = [&](double hh) {
-      if (hh > reach) gather(std::min(hmax, 1.25 * hh));
+      if (hh > reach) gather(std::min(hlimit, 1.25 * hh));
       Kernel::values(work_rsq_.data(), ninside, hh, work_kernel_.data());
       double sum = mi * kernel.value(0.0, hh);
       for (int k = 0; k < ninside; ++k) sum += work_mass_[k] * work_kernel_[k];
@@ -535,12 +744,12 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
       return eta_ * (dim == 2 ? std::sqrt(volume) : dim == 3 ? std::cbrt(volume) : volume);
     };
 
-    double hh = h[i] > 0.0 ? std::min(h[i], hmax) : 0.5 * hmax;
+    double hh = h[i] > 0.0 ? std::min(h[i], hlimit) : 0.5 * hlimit;
     double rr = density_at(hh);
     int iter = 1;
     bool converged = false;
     for (; iter < hiter_max_; ++iter) {
-      const double hnew = std::min(target(rr), hmax);
+      const double hnew = std::min(target(rr), hlimit);
       if (std::fabs(hnew - hh) <= htol_ * hh) {
         converged = true;
         break;
@@ -554,10 +763,10 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
     if (!converged) {
       // bisection on f(h) = eta (m/rho(h))^(1/d) - h, which is > 0 for small h (eta is above
       // the self-only limit of the constructor)
-      double lo = 1.0e-3 * hmax, hi = hmax;
+      double lo = 1.0e-3 * hlimit, hi = hlimit;
       const double h_needed = target(density_at(hi));
       if (h_needed > hi) {
-        if (!hcap_) stop_on_smoothing_length<Kernel>(i, h_needed, ninside);
+        if (!hcap_ && !list_limited) stop_on_smoothing_length<Kernel>(i, h_needed, ninside);
         at_cap = true;
         lo = hi;
       }
@@ -573,14 +782,15 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
       rr = density_at(hh);
     }
 
-    if (hh >= hmax && target(rr) > hmax * (1.0 + htol_)) {
-      if (!hcap_) {
+    if (hh >= hlimit && target(rr) > hlimit * (1.0 + htol_)) {
+      if (!hcap_ && !list_limited) {
         gather(hmax);
         stop_on_smoothing_length<Kernel>(i, target(rr), ninside);
       }
       at_cap = true;
     }
-    capped += at_cap;
+    capped += at_cap && !list_limited;
+    outgrown += at_cap && list_limited;
     rho[i] = rr;
     h[i] = hh;
     last_iterations_ = std::max(last_iterations_, iter);
@@ -590,6 +800,7 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
   last_passes_ = passes;
   last_iterated_ = iterated;
   last_capped_ = capped;
+  last_outgrown_ = outgrown;
 }
 
 /* ----------------------------------------------------------------------
@@ -646,10 +857,11 @@ void FixSPHGodunov::compute_gradients(const Kernel &)
   const double *p = pressure_;
   const double symmetric = gradient_form_ == GradientForm::Symmetric ? 1.0 : 0.0;
 
-  const int inum = list_->inum;
-  int *ilist = list_->ilist;
-  int *numneigh = list_->numneigh;
-  int **firstneigh = list_->firstneigh;
+  const NeighbourView neighbours = full_neighbours();
+  const int inum = neighbours.inum;
+  const int *ilist = neighbours.ilist;
+  const int *numneigh = neighbours.numneigh;
+  int *const *firstneigh = neighbours.firstneigh;
 
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
@@ -771,7 +983,12 @@ double FixSPHGodunov::centring_timestep() const
    [1] total internal energy sum m u, [2] most smoothing-length passes of an
    atom in the last step, [3] passes per atom in the last step (atoms that
    keep their state not counted), [4] atoms held at the largest smoothing
-   length the cutoff allows (hcap yes) in the last step
+   length the cutoff allows (hcap yes) in the last step, [5] atoms held at
+   the reach of their neighbour list in the last step (lists support; they
+   get a new list in the next step), [6] neighbours per atom in the list of
+   the density and gradient passes, [7] pairs per atom in the list of the
+   pair styles (each pair once): LAMMPS's lists with lists cutoff, the
+   trimmed ones with lists support
 ------------------------------------------------------------------------- */
 
 double FixSPHGodunov::compute_vector(int n)
@@ -788,9 +1005,22 @@ double FixSPHGodunov::compute_vector(int n)
     MPI_Allreduce(local, global, 2, MPI_LMP_BIGINT, MPI_SUM, world);
     return global[1] ? static_cast<double>(global[0]) / global[1] : 0.0;
   }
-  if (n == 3) {
+  if (n == 5 || n == 6) {
+    const NeighbourView own = full_neighbours();
+    double local[3] = {0.0, 0.0, static_cast<double>(atom->nlocal)}, global[3];
+    for (int ii = 0; ii < own.inum; ++ii) {
+      local[0] += own.numneigh[own.ilist[ii]];
+      if (support_lists_) local[1] += half_.numneigh[own.ilist[ii]];
+    }
+    // LAMMPS's half list from the full one holds each pair of the full list once
+    if (!support_lists_) local[1] = 0.5 * local[0];
+    MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, world);
+    return global[2] > 0.0 ? global[n - 5] / global[2] : 0.0;
+  }
+  if (n == 3 || n == 4) {
     bigint total = 0;
-    MPI_Allreduce(&last_capped_, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    MPI_Allreduce(n == 3 ? &last_capped_ : &last_outgrown_, &total, 1, MPI_LMP_BIGINT, MPI_SUM,
+                  world);
     return static_cast<double>(total);
   }
   int most = 0;

@@ -71,6 +71,14 @@ class FixSPHGodunov : public Fix {
   };
 
   /// the global stability scales of one force evaluation
+  /// a neighbour list as the passes read it: LAMMPS's own, or one the hub trimmed from it
+  struct NeighbourView {
+    int inum;
+    const int *ilist;
+    const int *numneigh;
+    int *const *firstneigh;
+  };
+
   struct StabilityScales {
     double viscous;    // min h^2/nu of the viscous pair styles
     double signal;     // min h/v_sig of the hydrodynamic ones
@@ -95,6 +103,10 @@ class FixSPHGodunov : public Fix {
   void post_constructor() override;
   void init() override;
   void init_list(int, class NeighList *) override;
+  void setup_pre_exchange() override;
+  void pre_exchange() override;
+  void setup_post_neighbor() override;
+  void post_neighbor() override;
   void setup_pre_force(int) override;
   void pre_force(int) override;
   void setup_pre_reverse(int, int) override;
@@ -136,6 +148,11 @@ class FixSPHGodunov : public Fix {
 
   SPHGodunov::KernelKind kernel() const { return kernel_; }
   double cutoff() const { return cutoff_; }
+  /// lists support: neighbour lists sized by each atom's own kernel support (atom->radius)
+  bool support_lists() const { return support_lists_; }
+  /// lists support: the pairs (each once, newton on) that a pair term can need before the
+  /// next build, r < max(W_i, W_j) + skin (docs/design.md)
+  NeighbourView half_neighbours() const { return half_.view(); }
   /// h of the kernel in the mutually smoothed sums: sqrt(2) h (Inutsuka 2002) or h (PySPH)
   double mutual_smoothing_factor() const { return mutual_factor_; }
 
@@ -172,6 +189,10 @@ class FixSPHGodunov : public Fix {
   int hiter_max_;          // iteration cap
   int frozen_groupbit_;    // atoms that keep the rho and h they were given (blocks)
   bool hcap_;              // hold h at the cutoff's largest instead of stopping (hcap yes)
+  bool support_lists_;     // lists support: size-based lists that follow each atom's support
+  double margin_;          // lists support: W = (1 + margin) s h mutual
+  double half_least_reach_;    // lists support: half the least reach W of the last build
+  bool lists_before_h_;    // lists support: the last lists were made before h was known
 
   int index_rho_, index_u_, index_h_;
 
@@ -189,11 +210,24 @@ class FixSPHGodunov : public Fix {
   int nmax_hydro_;
   CommStage comm_stage_;
   class NeighList *list_;
+  /// a list trimmed from LAMMPS's at every build (lists support), in compressed rows
+  struct TrimmedList {
+    std::vector<int> ilist, numneigh, neighbours;
+    std::vector<int *> firstneigh;
+    NeighbourView view() const
+    {
+      return {static_cast<int>(ilist.size()), ilist.data(), numneigh.data(), firstneigh.data()};
+    }
+  };
+  TrimmedList full_, half_;    // own supports (density, gradients); pair terms
+  std::vector<double> reach_;      // list_reach of owned and ghost atoms while trimming
+  std::vector<double> pair_rsq_;   // squared distance of each pair of LAMMPS's list, trimming
 
   double viscous_scale_local_, signal_scale_local_;
   int last_iterations_;          // most smoothing-length passes of an atom in the last step
   bigint last_passes_, last_iterated_;    // passes and atoms iterated in the last step (local)
   bigint last_capped_;           // atoms held at the largest h in the last step (local)
+  bigint last_outgrown_;         // atoms held at the reach of their list in the last step
   double centring_dt_;           // 0 until the integrator plans or takes a step
   // per-atom neighbour buffers of the kernel sums (squared distances, masses, kernel values)
   std::vector<double> work_rsq_, work_mass_, work_kernel_;
@@ -206,6 +240,11 @@ class FixSPHGodunov : public Fix {
   void check_state();
   void clear_pair_outputs();
   void plan_first_step();
+  void size_lists_to_supports();
+  double list_reach(int i) const;
+  void request_rebuild_if_outgrown();
+  void trim_lists();
+  NeighbourView full_neighbours() const;
   template <class Kernel> void compute_density(const Kernel &);
   template <class Kernel> [[noreturn]] void stop_on_smoothing_length(int i, double h_needed,
                                                                      int neighbours);

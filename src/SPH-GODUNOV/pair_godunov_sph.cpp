@@ -175,8 +175,9 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
   const int *type = atom->type;
   double signal_scale = std::numeric_limits<double>::infinity();
 
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
+  const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
+  for (int ii = 0; ii < pairs.inum; ii++) {
+    const int i = pairs.ilist[ii];
     const double mi = hub_->particle_mass(i);
     double force_i[3] = {0.0, 0.0, 0.0};
     double energy_rate_i = 0.0;

@@ -25,6 +25,7 @@ PairSPHBase::PairSPHBase(LAMMPS *lmp, const char *style, const char *parameter) 
     Pair(lmp), style_(style), parameter_(parameter), hub_(nullptr), type_parameter_(nullptr)
 {
   single_enable = 0;
+  finitecutflag = 1;    // lists support: neighbour multi may sort atoms by their radius
   restartinfo = 1;
   no_virial_fdotr_compute = 1;
 }
@@ -149,7 +150,9 @@ void PairSPHBase::coeff_from_file(char **arg)
 void PairSPHBase::init_style()
 {
   hub_ = FixSPHGodunov::find(lmp, ("Pair style " + style_).c_str());
-  neighbor->add_request(this);    // half list: every pair term is antisymmetric
+  // half list: every pair term is antisymmetric; with lists support the hub trims one from its
+  // size-based full list at every build (LAMMPS makes no half list from a size-based full one)
+  if (!hub_->support_lists()) neighbor->add_request(this);
   initialised_pairs_.assign((atom->ntypes + 1) * (atom->ntypes + 1), 0);
 }
 

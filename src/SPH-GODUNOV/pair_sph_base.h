@@ -50,11 +50,19 @@ class PairSPHBase : public Pair, public FixSPHGodunov::Client {
   /// work_rsq_ and the kernel gradient
   /// factors F(r, s h_i), F(r, s h_j) (grad_i W = F (x_i - x_j)) in work_fi_, work_fj_, all
   /// of a batch at once; returns their number.
+  /// the half list of the pair terms: LAMMPS's, or the hub's trimmed one with lists support
+  FixSPHGodunov::NeighbourView neighbour_pairs() const
+  {
+    if (hub_->support_lists()) return hub_->half_neighbours();
+    return {list->inum, list->ilist, list->numneigh, list->firstneigh};
+  }
+
   template <class Kernel> int kernel_gradients_of_neighbours(int i, double s, const double *h)
   {
     double **x = atom->x;
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
+    const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
+    const int *jlist = pairs.firstneigh[i];
+    const int jnum = pairs.numneigh[i];
     if (static_cast<int>(work_index_.size()) < jnum) {
       work_index_.resize(jnum);
       for (auto *buffer : {&work_rsq_, &work_h_, &work_fi_, &work_fj_}) buffer->resize(jnum);

@@ -76,8 +76,9 @@ template <class Kernel, bool ENERGY> void PairSPHStandard::add_hydro_forces(cons
   double *dedt = hub_->energy_rate();
   double signal_scale = std::numeric_limits<double>::infinity();
 
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
+  const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
+  for (int ii = 0; ii < pairs.inum; ii++) {
+    const int i = pairs.ilist[ii];
     const double mi = hub_->particle_mass(i);
     const double pi_rho2 = p[i] / (rho[i] * rho[i]);
     double force_i[3] = {0.0, 0.0, 0.0};

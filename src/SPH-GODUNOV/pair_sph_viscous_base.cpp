@@ -152,12 +152,13 @@ template <class Kernel> void PairSPHViscousBase::smooth_dynamic_viscosity(const 
   const double s = hub_->mutual_smoothing_factor();
 
   for (int i = 0; i < nall; i++) eta_[i] = 0.0;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
+  const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
+  for (int ii = 0; ii < pairs.inum; ii++) {
+    const int i = pairs.ilist[ii];
     const double mi = hub_->particle_mass(i);
     eta_[i] += mi * nu_[i] * kernel.value(0.0, s * h[i]);
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+    const int *jlist = pairs.firstneigh[i];
+    for (int jj = 0; jj < pairs.numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       double rsq = 0.0;
       for (int b = 0; b < Kernel::dimension; b++) rsq += (x[i][b] - x[j][b]) * (x[i][b] - x[j][b]);

@@ -159,8 +159,9 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
   const double s = hub_->mutual_smoothing_factor();
   const double double_sum_share = 1.0 - zigzag_;
 
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
+  const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
+  for (int ii = 0; ii < pairs.inum; ii++) {
+    const int i = pairs.ilist[ii];
     const double *sigma_i = sigma_[i];
     const double mi = hub_->particle_mass(i);
     double force_i[3] = {0.0, 0.0, 0.0};

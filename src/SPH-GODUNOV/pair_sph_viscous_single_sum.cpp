@@ -66,8 +66,9 @@ template <class Kernel> void PairSPHViscousSingleSum::add_viscous_forces(const K
   double *dedt = hub_->energy_rate();
   const double s = hub_->mutual_smoothing_factor();
 
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
+  const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
+  for (int ii = 0; ii < pairs.inum; ii++) {
+    const int i = pairs.ilist[ii];
     const double mi = hub_->particle_mass(i);
     double force_i[3] = {0.0, 0.0, 0.0};
     double energy_rate_i = 0.0;
