@@ -278,6 +278,12 @@ void FixSPHGodunov::init()
     error->all(FLERR, "Fix sph/godunov requires ghost velocities: use comm_modify vel yes");
   if (!force->pair) error->all(FLERR, "Fix sph/godunov requires a pair style of SPH-GODUNOV");
   collect_requests();    // the SPH styles' cutoff is this fix's, so the pair cutoff covers it
+  // the SPH pair styles size atoms by radius for neighbor multi (Pair::finitecutflag), a
+  // radius that only lists support keeps
+  if (neighbor->interval_collection_flag && !support_lists_)
+    error->all(FLERR, "Fix sph/godunov: neigh_modify collection/interval sorts the atoms by "
+               "their radius, which only lists support sets to the kernel support; use lists "
+               "support (with atom_style sphere) or neigh_modify collection/type");
   // lists support: a size-based half list without newton, from which the hub trims its own
   if (support_lists_)
     neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_NEWTON_OFF);
