@@ -172,3 +172,34 @@ def test_the_ring_visits_about_the_pairs_its_kernels_need(tmp_path):
     own, pairs = needed(x, h)
     assert result["support"][0] / own < 1.25 and result["support"][1] / pairs < 1.2
     assert result["cutoff"][0] / own > 20.0
+
+
+def test_a_restart_continues_like_one_run(tmp_path):
+    # The periodic flow, 20 + 20 steps through a restart file against 40 in one run: the
+    # radius is in the file (atom_style sphere), the reaches are set again before the first
+    # build. Measured: v 2.1e-16, d_u 4.4e-16 apart (the lists of step 20 are made anew)
+    def fresh():
+        return lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+
+    single = fresh()
+    single.commands_string(lattice_commands(16, lists="support", margin=1.3) + FLOW + "run 40")
+    reference = {name: per_atom(single, name) for name in ("v", "d_u")}
+    single.close()
+    first = fresh()
+    first.commands_string(lattice_commands(16, lists="support", margin=1.3) + FLOW + "run 20\n"
+                          f"write_restart {tmp_path / 'flow.restart'}")
+    first.close()
+    second = fresh()
+    second.commands_string(f"""
+        read_restart {tmp_path / 'flow.restart'}
+        comm_modify vel yes
+        neighbor {0.3 / 16} bin
+        fix sph all sph/godunov cutoff {3 * np.sqrt(2) * 1.3 / 16} lists support
+        pair_coeff * * godunov/sph 1.4
+        pair_coeff * * sph/viscous/double-sum 1e-3
+        fix integrate all sph/godunov/integrate
+        run 20
+    """)
+    for name in ("v", "d_u"):
+        assert np.abs(per_atom(second, name) - reference[name]).max() < 1e-15, name
+    second.close()
