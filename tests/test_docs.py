@@ -71,6 +71,9 @@ def test_doc_example_runs(page, example):
     if page in NON_PERIODIC:    # free surfaces: h would outgrow the cutoff there
         setup = SETUP.replace("boundary p p p", "boundary f f p")
         slots["fix_sph_godunov"] += " hcap yes"
+    if "lists support" in example:    # per-atom radii: atom_style sphere, masses per atom
+        setup = setup.replace("atom_style atomic", "atom_style sphere").replace(
+            "mass * 1e-4", "set type * mass 1e-4")
     script = setup + "\n".join(example if name == slot else slots[name] for name in ORDER)
     script += "\nset group all d_u 2.5\nset group walls d_rho 1.0\nrun 3\n"
     lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
