@@ -114,3 +114,25 @@ def ring_radial_velocity(x, tau, nu, r0=1.0):
 def ring_time(tau, nu, r0=1.0):
     """The time t of the dimensionless tau = 12 nu t/r0^2 (eq. 40)."""
     return tau * r0 ** 2 / (12.0 * nu)
+
+
+def alpha_viscosity(r, alpha, cs, gm=1.0):
+    """The Shakura-Sunyaev viscosity nu = alpha c_s H of an isothermal disc, H = c_s/Omega,
+    Omega = sqrt(GM/r^3): nu = alpha c_s^2 r^(3/2)/sqrt(GM)."""
+    return alpha * cs * cs * np.asarray(r, dtype=float) ** 1.5 / np.sqrt(gm)
+
+
+def steady_disc_surface_density(r, mdot, nu, r_in):
+    """The steady thin disc about a point mass with a torque-free inner edge at r_in
+    (docs/disc.md): angular momentum flows outward at the constant rate Mdot sqrt(GM r_in),
+    mdot r^2 Omega + 2 pi r^3 nu Sigma dOmega/dr = mdot sqrt(GM r_in), so with Keplerian Omega
+    nu Sigma = mdot/(3 pi) (1 - sqrt(r_in/r)). nu: the viscosity at r (an array or a number)."""
+    r = np.asarray(r, dtype=float)
+    return mdot / (3.0 * np.pi * nu) * (1.0 - np.sqrt(r_in / r))
+
+
+def steady_disc_radial_velocity(r, nu, r_in):
+    """The inflow of the steady disc, v_r = -mdot/(2 pi r Sigma) = -(3 nu/(2 r))/(1 -
+    sqrt(r_in/r)): the same mass flux mdot through every radius."""
+    r = np.asarray(r, dtype=float)
+    return -1.5 * nu / r / (1.0 - np.sqrt(r_in / r))

@@ -1,19 +1,22 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Initial conditions of 2D rings and discs about a point mass (docs/disc.md), written as a
-LAMMPS data file for atom_style atomic: equal-mass particles on concentric rings that follow a
-surface density Sigma(r), in Keplerian rotation with the pressure correction of an isothermal
-gas, and an optional radial velocity (the viscous ring's eq. 43); or added to a running
-LAMMPS instance through its Python interface (create_atoms).
+LAMMPS data file (atom_style atomic or sphere): equal-mass particles on concentric rings that
+follow a surface density Sigma(r), in Keplerian rotation with the pressure correction of an
+isothermal gas, and a radial velocity (the viscous ring's eq. 43, the steady alpha disc's
+inflow); or added to a running LAMMPS instance through its Python interface (create_atoms).
 
 usage: python -m sphgodunov.disc ring --out ring.data [--particles 10410] [--tau 0.016]
-                                      [--nu 3e-3] [--cs 0.01]
+                                      [--nu 3e-3] [--cs 0.01] [--atom-style sphere]
+       python -m sphgodunov.disc alpha --out disc.data [--particles 10000] [--alpha 0.1]
+                                       [--cs 0.1] [--r-in 0.2] [--atom-style sphere]
 """
 
 import argparse
 
 import numpy as np
 
-from .analytic import ring_radial_velocity, ring_surface_density
+from .analytic import (alpha_viscosity, ring_radial_velocity, ring_surface_density,
+                       steady_disc_radial_velocity, steady_disc_surface_density)
 
 GOLDEN = 0.5 * (np.sqrt(5.0) - 1.0)
 
@@ -92,6 +95,34 @@ def viscous_ring(n_particles=10410, tau=0.016, nu=3e-3, cs=0.01, gm=1.0, mass=1.
             "m": m, "mass_dropped": dropped}
 
 
+def alpha_disc(n_particles=10000, alpha=0.1, cs=0.1, gm=1.0, mass=1.0, r_in=0.2, r_taper=2.0,
+               r_max=3.0):
+    """A steady accretion disc with the viscosity nu = alpha c_s^2 r^(3/2)/sqrt(GM) of an
+    isothermal alpha disc: Sigma of the steady thin disc with a torque-free inner edge at r_in
+    (analytic.steady_disc_surface_density), times exp(-(r/r_taper)^6) so that the outer edge
+    is smooth and in rotational equilibrium (it evolves on the viscous time of r_taper, long
+    after the inner disc is measured), out to r_max or to where the pressure of the taper would
+    carry half the weight, scaled to the disc mass; its inflow v_r of the steady disc and
+    rotation with the pressure correction. Returns a dict of x, y, vx, vy, m,
+    mass_dropped and mdot, the accretion rate of the steady disc."""
+    nu = lambda r: alpha_viscosity(r, alpha, cs, gm)
+    shape = lambda r: steady_disc_surface_density(np.maximum(r, r_in), 1.0, nu(r), r_in) * np.exp(
+        -(np.asarray(r) / r_taper) ** 6)
+    # the disc ends where pressure would carry half the weight of the steepening taper
+    fine = np.linspace(r_in * 1.0001, r_max, 200001)
+    support = cs * cs * np.gradient(np.log(shape(fine)), np.log(fine)) / (gm / fine)
+    r_max = fine[np.nonzero(support > -0.5)[0][-1]]
+    fine = np.linspace(r_in, r_max, 200001)
+    mdot = mass / np.trapezoid(2.0 * np.pi * fine * shape(fine), fine)
+    sigma = lambda r: mdot * shape(r)
+    x, y, m, dropped = equal_mass_rings(sigma, n_particles, r_in, r_max)
+    r = np.hypot(x, y)
+    v_phi = rotation_velocity(r, gm, sigma, cs)
+    v_r = steady_disc_radial_velocity(r, nu(r), r_in)
+    return {"x": x, "y": y, "vx": (v_r * x - v_phi * y) / r, "vy": (v_r * y + v_phi * x) / r,
+            "m": m, "mass_dropped": dropped, "mdot": mdot}
+
+
 def write_data(path, particles, margin=0.5, title="SPH-GODUNOV disc", atom_style="atomic"):
     """A LAMMPS data file (one type, 2D) with Atoms and Velocities; the box reaches margin
     beyond the outermost particle. atom_style atomic gives the type the mass m; sphere (for
@@ -133,20 +164,31 @@ def create_atoms(lmp, particles, atom_type=1):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("shape", choices=["ring"])
+    parser.add_argument("shape", choices=["ring", "alpha"])
     parser.add_argument("--out", required=True)
-    parser.add_argument("--particles", type=int, default=10410)
+    parser.add_argument("--particles", type=int, default=None,
+                        help="10410 for the ring, 10000 for the alpha disc")
     parser.add_argument("--tau", type=float, default=0.016)
     parser.add_argument("--nu", type=float, default=3e-3)
-    parser.add_argument("--cs", type=float, default=0.01)
+    parser.add_argument("--cs", type=float, default=None, help="0.01 (ring), 0.1 (alpha disc)")
+    parser.add_argument("--alpha", type=float, default=0.1)
+    parser.add_argument("--r-in", type=float, default=0.2, help="the alpha disc's inner edge")
     parser.add_argument("--atom-style", choices=["atomic", "sphere"], default="atomic",
                         help="sphere for fix sph/godunov lists support")
     args = parser.parse_args(argv)
-    ring = viscous_ring(args.particles, args.tau, args.nu, args.cs)
-    write_data(args.out, ring, title=f"viscous ring, tau {args.tau}, nu {args.nu}, cs {args.cs}",
-               atom_style=args.atom_style)
-    print(f"wrote {args.out}: {len(ring['x'])} particles of mass {ring['m']:.6g}, "
-          f"{ring['mass_dropped']:.2e} of the mass left out")
+    if args.shape == "ring":
+        cs = 0.01 if args.cs is None else args.cs
+        disc = viscous_ring(args.particles or 10410, args.tau, args.nu, cs)
+        title = f"viscous ring, tau {args.tau}, nu {args.nu}, cs {cs}"
+    else:
+        cs = 0.1 if args.cs is None else args.cs
+        disc = alpha_disc(args.particles or 10000, args.alpha, cs, r_in=args.r_in)
+        title = f"steady alpha disc, alpha {args.alpha}, cs {cs}, r_in {args.r_in}, " \
+                f"mdot {disc['mdot']:.10g}"
+    write_data(args.out, disc, title=title, atom_style=args.atom_style)
+    print(f"wrote {args.out}: {len(disc['x'])} particles of mass {disc['m']:.6g}, "
+          f"{disc['mass_dropped']:.2e} of the mass left out"
+          + (f", accretion rate {disc['mdot']:.6g}" if "mdot" in disc else ""))
 
 
 if __name__ == "__main__":

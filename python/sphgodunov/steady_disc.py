@@ -1,0 +1,62 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
+"""Scoring the steady alpha disc of examples/alpha_disc against the steady thin disc
+(docs/disc.md): its surface density, the mass flux through every radius and the rate at which
+the accretion radius swallows mass, each against Mdot."""
+
+import glob
+import os
+
+import numpy as np
+
+from .analytic import alpha_viscosity, steady_disc_surface_density
+from .couette import read_dump
+from .ring import radial_profile
+
+
+def snapshots(folder):
+    """{time: dump columns} of every disc_<step>.dump in folder (dump_modify time yes), with r
+    and v_r added."""
+    result = {}
+    for path in glob.glob(os.path.join(folder, "disc_*.dump")):
+        with open(path) as f:
+            lines = f.readlines()
+        time = float(lines[lines.index("ITEM: TIME\n") + 1])
+        snap = read_dump(path)
+        snap["r"] = np.hypot(snap["x"], snap["y"])
+        snap["vr"] = (snap["x"] * snap["vx"] + snap["y"] * snap["vy"]) / snap["r"]
+        result[time] = snap
+    return dict(sorted(result.items()))
+
+
+def accretion_record(folder):
+    """Time, mass accreted and particles accreted, from the accreted.txt of fix print."""
+    return np.loadtxt(os.path.join(folder, "accreted.txt"), ndmin=2).T
+
+
+def accretion_rate(time, mass, since):
+    """The least-squares slope of the accreted mass over time >= since."""
+    use = time >= since
+    return float(np.polyfit(time[use], mass[use], 1)[0])
+
+
+def mass_flux(snap, width=0.05, lo=0.3, hi=1.5):
+    """The inward mass flux through each annulus, -sum(m v_r)/width (the flux of a thin annulus
+    is its mass times its mean v_r over its width): (bin centres, fluxes)."""
+    edges = np.arange(lo, hi + 0.5 * width, width)
+    index = np.digitize(snap["r"], edges) - 1
+    centres = 0.5 * (edges[1:] + edges[:-1])
+    flux = np.array([-np.sum((snap["mass"] * snap["vr"])[index == k]) / width
+                     for k in range(len(centres))])
+    return centres, flux
+
+
+def score(snap, mdot, alpha, cs, r_in, lo=0.4, hi=1.2, gm=1.0):
+    """Numbers of one snapshot in lo < r < hi: the rms relative error of the azimuthal median of
+    Sigma against the steady disc, and the mean and rms scatter of the mass flux against Mdot."""
+    r, sigma = radial_profile(snap["r"], snap["d_rho"], width=0.02, lo=lo, hi=hi)
+    exact = steady_disc_surface_density(r, mdot, alpha_viscosity(r, alpha, cs, gm), r_in)
+    centres, flux = mass_flux(snap, lo=lo, hi=hi)
+    return {"sigma_rms": float(np.sqrt(np.mean((sigma / exact - 1.0) ** 2))),
+            "sigma_mean": float(np.mean(sigma / exact - 1.0)),
+            "flux_mean": float(np.mean(flux) / mdot),
+            "flux_scatter": float(np.std(flux) / mdot)}
