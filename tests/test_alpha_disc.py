@@ -7,10 +7,12 @@ import os
 
 import numpy as np
 
-from conftest import EXAMPLES, run_lmp
-from sphgodunov.analytic import (alpha_viscosity, steady_disc_radial_velocity,
-                                 steady_disc_surface_density)
+from conftest import EXAMPLES, per_atom, ring_commands, run_lmp
+from lammps import lammps
+from sphgodunov.analytic import (alpha_viscosity, ring_surface_density, ring_time,
+                                 steady_disc_radial_velocity, steady_disc_surface_density)
 from sphgodunov.disc import alpha_disc, write_data
+from sphgodunov.thin_disc import azimuthal_acceleration, evolve
 
 INPUT = os.path.join(EXAMPLES, "alpha_disc", "in.alpha_disc")
 
@@ -55,3 +57,54 @@ def test_alpha_disc_samples_the_steady_disc():
     for radius in (0.3, 0.5, 0.8, 1.2, 1.8):
         inside = disc["m"] * np.sum(r < radius)
         assert abs(inside - np.interp(radius, fine, enclosed)) < 5e-3, radius
+
+
+def test_thin_disc_equation_gives_eq_42():
+    # The reference solver of the thin-disc equation (sphgodunov.thin_disc) on the spreading
+    # ring, whose exact solution is eq. (42): tau 0.016 -> 0.054 at nu = 3e-3, torque-free edge
+    # at r = 0.01. Measured: max error 2.3e-5, 5.9e-6 of the peak at 500 and 1000 cells (second
+    # order), mass + accreted conserved to 5.6e-16
+    nu = 3e-3
+    span = ring_time(0.054, nu) - ring_time(0.016, nu)
+    errors = []
+    for cells in (500, 1000):
+        result = evolve(lambda r: ring_surface_density(r, 0.016), lambda r: nu + 0.0 * r, 0.01,
+                        3.0, [0.0, span], cells=cells)
+        r, sigma, _, accreted = result[span]
+        exact = ring_surface_density(r, 0.054)
+        errors.append(np.abs(sigma - exact).max() / exact.max())
+        area = np.pi * np.diff(np.linspace(0.01, 3.0, cells + 1) ** 2)
+        start = np.sum(area * result[0.0][1])
+        assert abs((np.sum(area * sigma) + accreted) / start - 1.0) < 1e-14
+    assert errors[1] < 1e-5 and errors[0] / errors[1] > 3.5
+
+
+def test_double_sum_gives_the_torque_of_the_thin_disc(tmp_path):
+    # One evaluation of sph/viscous/double-sum with nu = alpha c_s^2 r^3/2 per atom (the
+    # example's atom-style variable) on the 10000-particle alpha disc: the mean a_phi in
+    # radial bands against the thin disc's dG/dr / (2 pi r^2 Sigma) of the same tapered Sigma.
+    # Measured 0.978, 0.996, 0.999, 1.026 in 0.3-0.5, 0.5-0.7, 0.7-0.9, 0.9-1.2 (at 40000
+    # particles 0.993, 0.996, 0.998, 1.020); the edge ring 0.22-0.3 gets 1.28 (1.09 at 40000,
+    # the kernel cut by the edge)
+    disc = alpha_disc(10000)
+    lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    lmp.commands_string(ring_commands(disc, tmp_path, "alpha", "sphere") + f"""
+        neighbor 0.002 bin
+        neigh_modify one 10000 page 100000
+        variable nu atom 0.1*0.1^2*(x*x+y*y)^0.75
+        fix sph all sph/godunov cutoff {3 * np.sqrt(2) * 0.12} hcap yes lists support
+        pair_style sph/viscous/double-sum nu v_nu
+        pair_coeff * * 0.0
+        run 0
+    """)
+    x, f, m = per_atom(lmp, "x")[:, :2], per_atom(lmp, "f")[:, :2], per_atom(lmp, "rmass")
+    lmp.close()
+    r = np.hypot(x[:, 0], x[:, 1])
+    a_phi = (x[:, 0] * f[:, 1] - x[:, 1] * f[:, 0]) / r / m
+    nu = lambda rr: alpha_viscosity(rr, 0.1, 0.1)
+    sigma = lambda rr: disc["mdot"] * steady_disc_surface_density(rr, 1.0, nu(rr), 0.2) * np.exp(
+        -(rr / 2.0) ** 6)
+    exact = azimuthal_acceleration(r, sigma, nu)
+    for lo, hi in ((0.3, 0.5), (0.5, 0.7), (0.7, 0.9), (0.9, 1.2)):
+        band = (r >= lo) & (r < hi)
+        assert 0.97 < a_phi[band].mean() / exact[band].mean() < 1.035, lo

@@ -1,7 +1,9 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
-"""The steady alpha disc of in.alpha_disc against the steady thin disc: the surface density
-(the azimuthal median of d_rho) and the inward mass flux at each snapshot, and the mass the
-accretion radius swallowed against Mdot t. Prints the numbers of docs/disc.md.
+"""The steady alpha disc of in.alpha_disc against thin-disc theory: the surface density (the
+azimuthal median of d_rho) at each snapshot and the inward mass flux through four annuli over
+time, against the thin-disc equation solved from the same initial state (sphgodunov.thin_disc:
+the steady disc inside, its tapered outer edge evolving), and the mass the accretion radius
+swallowed against Mdot t. Prints the numbers of docs/disc.md.
 
 usage: python plot_alpha_disc.py [--out out] [--alpha 0.1] [--cs 0.1] [--r-in 0.2]
                                  [--mdot MDOT] [--png alpha_disc.png]
@@ -17,11 +19,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from sphgodunov.analytic import alpha_viscosity, steady_disc_surface_density
 from sphgodunov.disc import alpha_disc
 from sphgodunov.ring import radial_profile
-from sphgodunov.steady_disc import (accretion_rate, accretion_record, mass_flux, score,
-                                    snapshots)
+from sphgodunov.steady_disc import accretion_rate, accretion_record, score, snapshots
+from sphgodunov.thin_disc import alpha_disc_reference
+
+BANDS = ((0.3, 0.5), (0.5, 0.7), (0.7, 0.9), (0.9, 1.2))    # the annuli of in.alpha_disc
 
 
 def main():
@@ -36,34 +39,50 @@ def main():
     mdot = args.mdot or alpha_disc(1000, args.alpha, args.cs, r_in=args.r_in)["mdot"]
     snaps = snapshots(args.out)
     time, mass, count = accretion_record(args.out)
+    flux = np.loadtxt(f"{args.out}/flux.txt", ndmin=2).T
+    times = sorted(set(snaps) | set(np.round(np.arange(0.5, flux[0].max() + 0.25, 0.5), 6)))
+    reference = alpha_disc_reference([t for t in times if t > 0], args.alpha, args.cs, mdot,
+                                     args.r_in)
 
-    print(f"Mdot {mdot:.4g}; in 0.4 < r < 1.2:")
-    print("time   Sigma rms   Sigma mean   flux/Mdot   flux scatter   accreted/(Mdot t)")
+    def reference_bands(t):
+        edges, inflow = reference[t][2]
+        return [np.mean(inflow[(edges >= lo) & (edges < hi)]) / mdot for lo, hi in BANDS]
+
+    print(f"Mdot {mdot:.4g}; Sigma against the thin-disc equation in 0.4 < r < 1.2:")
+    print("time   Sigma rms   Sigma mean   (against the steady disc: rms, mean)")
     for t, snap in snaps.items():
+        rr, exact, _, _ = reference[min(reference, key=lambda k: abs(k - t))]
+        r, sigma = radial_profile(snap["r"], snap["d_rho"], width=0.02, lo=0.4, hi=1.2)
+        ratio = sigma / np.interp(r, rr, exact) - 1.0
         s = score(snap, mdot, args.alpha, args.cs, args.r_in)
-        accreted = np.interp(t, time, mass)
-        ratio = accreted / (mdot * t) if t > 0 else float("nan")
-        print(f"{t:5.2f}  {s['sigma_rms']:9.3e}  {s['sigma_mean']:+10.3e}  "
-              f"{s['flux_mean']:9.3f}  {s['flux_scatter']:12.3f}  {ratio:10.3f}")
-    late = time.max() / 3.0
-    print(f"sink rate from t = {late:.1f}: {accretion_rate(time, mass, late) / mdot:.3f} Mdot, "
-          f"{int(count[-1])} particles")
+        print(f"{t:5.2f}  {np.sqrt(np.mean(ratio ** 2)):9.3e}  {np.mean(ratio):+10.3e}   "
+              f"({s['sigma_rms']:.3e}, {s['sigma_mean']:+.3e})")
+    half = flux[0].max() / 2.0
+    late = flux[0] >= half
+    ref_late = np.mean([reference_bands(t) for t in times if t >= half], axis=0)
+    print(f"inward mass flux / Mdot, mean over t >= {half:g} (thin-disc equation):")
+    for k, (lo, hi) in enumerate(BANDS):
+        print(f"  {lo:.1f} < r < {hi:.1f}: {np.mean(flux[k + 1][late]) / mdot:6.3f} "
+              f"({ref_late[k]:.3f})")
+    print(f"accretion radius: {accretion_rate(time, mass, half) / mdot:.3f} Mdot over "
+          f"t >= {half:g} (thin-disc equation: {reference[max(reference)][3] / (mdot * max(reference)):.3f}"
+          f" over the run), {int(count[-1])} particles")
 
     fig, (left, middle, right) = plt.subplots(1, 3, figsize=(15, 4.5))
-    fine = np.linspace(args.r_in * 1.001, 2.5, 2000)
-    exact = steady_disc_surface_density(fine, mdot, alpha_viscosity(fine, args.alpha, args.cs),
-                                        args.r_in) * np.exp(-(fine / 2.0) ** 6)
-    left.plot(fine, exact, "k-", lw=1.5, label="steady disc (tapered beyond r = 2)")
     for t, snap in snaps.items():
         r, sigma = radial_profile(snap["r"], snap["d_rho"], width=0.02, lo=0.2, hi=2.5)
-        left.plot(r, sigma, ".", ms=3, label=f"t = {t:g}")
-        centres, flux = mass_flux(snap, lo=0.25, hi=2.0)
-        middle.plot(centres, flux / mdot, "o-", ms=3, label=f"t = {t:g}")
-    left.set(xlabel="r", ylabel=r"$\Sigma$", title="surface density")
+        line, = left.plot(r, sigma, ".", ms=3, label=f"t = {t:g}")
+        rr, exact, _, _ = reference[min(reference, key=lambda k: abs(k - t))]
+        left.plot(rr, exact, "-", color=line.get_color(), lw=1)
+    left.set(xlabel="r", ylabel=r"$\Sigma$", title="surface density (lines: thin-disc equation)")
     left.legend(fontsize=8)
-    middle.axhline(1.0, color="k", lw=1)
-    middle.set(xlabel="r", ylabel=r"$-\sum m v_r / \Delta r$ / Mdot", title="mass flux",
-               ylim=(-2, 4))
+    for k, (lo, hi) in enumerate(BANDS):
+        line, = middle.plot(flux[0], flux[k + 1] / mdot, lw=1, label=f"{lo} < r < {hi}")
+        middle.plot([t for t in times if t > 0], [reference_bands(t)[k] for t in times if t > 0],
+                    "--", color=line.get_color(), lw=1)
+    middle.axhline(1.0, color="k", lw=0.5)
+    middle.set(xlabel="t", ylabel="inward mass flux / Mdot", ylim=(-1, 3),
+               title="mass flux (dashed: thin-disc equation)")
     middle.legend(fontsize=8)
     right.plot(time, mass, "b-", label="accreted")
     right.plot(time, mdot * time, "k--", label="Mdot t")
