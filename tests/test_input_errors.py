@@ -184,6 +184,7 @@ ERRORS = [
      "atomic lacks: use atom_style sphere"),
     ("box", "fix sph all sph/godunov cutoff 0.27 lists own", "lists must be cutoff or support, not own"),
     ("box", "fix sph all sph/godunov cutoff 0.27 margin 0", "margin must be in (0, 1], not 0"),
+    ("hub", "pair_style godunov/sph solver roe", "solver must be exact or hllc, not roe"),
     ("hub", "neighbor 0.01 multi\nneigh_modify collection/interval 2 0.1 0.5\n" + VISCOUS + "run 0",
      "neigh_modify collection/interval sorts the atoms by their radius, which only lists support"),
 ]

@@ -32,7 +32,8 @@ static constexpr double COINCIDENT_FRACTION = 1.0e-10;
 /* ---------------------------------------------------------------------- */
 
 PairGodunovSPH::PairGodunovSPH(LAMMPS *lmp) :
-    PairSPHHydroBase(lmp, "godunov/sph"), order_(2), limiter_(SlopeLimiter::Inutsuka), volume_(VolumeInterpolation::Linear),
+    PairSPHHydroBase(lmp, "godunov/sph"), order_(2), limiter_(SlopeLimiter::Inutsuka),
+    solver_(SPHGodunov::RiemannSolverKind::Exact), volume_(VolumeInterpolation::Linear),
     tolerance_(1.0e-6), max_iterations_(40), counts_{0.0, 0.0, 0.0, 0.0, 0.0}
 {
   nextra = NSAFEGUARDS;
@@ -71,6 +72,13 @@ void PairGodunovSPH::settings(int narg, char **arg)
         error->all(FLERR,
                    "Pair style godunov/sph limiter must be inutsuka, pairwise or minmod, not {}",
                    value);
+    } else if (key == "solver") {
+      if (value == "exact")
+        solver_ = SPHGodunov::RiemannSolverKind::Exact;
+      else if (value == "hllc")
+        solver_ = SPHGodunov::RiemannSolverKind::HLLC;
+      else
+        error->all(FLERR, "Pair style godunov/sph solver must be exact or hllc, not {}", value);
     } else if (key == "volume") {
       if (value == "linear")
         volume_ = VolumeInterpolation::Linear;
@@ -263,7 +271,8 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
         const double pair_gamma =
             isothermal_cs_ > 0.0 ? 1.0 : 0.5 * (gamma()[type[i]] + gamma()[type[j]]);
         const SPHGodunov::RiemannResult star =
-            SPHGodunov::riemann_exact(left, right, pair_gamma, tolerance_, max_iterations_);
+            SPHGodunov::solve_riemann(solver_, left, right, pair_gamma, tolerance_,
+                                      max_iterations_);
         pstar = star.p;
         ustar = star.u;
         if (!star.converged) counts_[NOT_CONVERGED] += 1.0;
@@ -299,21 +308,22 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
 
 void PairGodunovSPH::write_restart_settings(FILE *fp)
 {
-  int ints[4] = {order_, static_cast<int>(volume_), max_iterations_, static_cast<int>(limiter_)};
+  int ints[5] = {order_, static_cast<int>(volume_), max_iterations_, static_cast<int>(limiter_),
+                 static_cast<int>(solver_)};
   double reals[2] = {tolerance_, isothermal_cs_};
-  fwrite(ints, sizeof(int), 4, fp);
+  fwrite(ints, sizeof(int), 5, fp);
   fwrite(reals, sizeof(double), 2, fp);
 }
 
 void PairGodunovSPH::read_restart_settings(FILE *fp)
 {
-  int ints[4];
+  int ints[5];
   double reals[2];
   if (comm->me == 0) {
-    utils::sfread(FLERR, ints, sizeof(int), 4, fp, nullptr, error);
+    utils::sfread(FLERR, ints, sizeof(int), 5, fp, nullptr, error);
     utils::sfread(FLERR, reals, sizeof(double), 2, fp, nullptr, error);
   }
-  MPI_Bcast(ints, 4, MPI_INT, 0, world);
+  MPI_Bcast(ints, 5, MPI_INT, 0, world);
   MPI_Bcast(reals, 2, MPI_DOUBLE, 0, world);
   tolerance_ = reals[0];
   isothermal_cs_ = reals[1];
@@ -321,4 +331,5 @@ void PairGodunovSPH::read_restart_settings(FILE *fp)
   volume_ = static_cast<VolumeInterpolation>(ints[1]);
   max_iterations_ = ints[2];
   limiter_ = static_cast<SlopeLimiter>(ints[3]);
+  solver_ = static_cast<SPHGodunov::RiemannSolverKind>(ints[4]);
 }

@@ -15,6 +15,7 @@ PairStyle(godunov/sph,PairGodunovSPH);
 #define LMP_PAIR_GODUNOV_SPH_H
 
 #include "pair_sph_hydro_base.h"
+#include "sph_riemann.h"
 #include "sph_slope_limiter.h"
 #include "sph_volume.h"
 
@@ -36,6 +37,7 @@ class PairGodunovSPH : public PairSPHHydroBase {
 
   int order_;                            // 1: particle states, 2: reconstructed states
   SPHGodunov::SlopeLimiter limiter_;
+  SPHGodunov::RiemannSolverKind solver_;    // exact (iterative) or hllc
   SPHGodunov::VolumeInterpolation volume_;
   double tolerance_;                     // relative tolerance of the Riemann iteration
   int max_iterations_;

@@ -128,6 +128,65 @@ inline RiemannResult riemann_exact(const FluidState &L, const FluidState &R, dou
   return result;
 }
 
+/// HLLC (Toro, Spruce & Speares 1994; Toro 2009, Sec. 10.6) without iteration. The waves'
+/// speeds come from an estimate of p* (Toro 2009, Sec. 10.5.2): the linearised (PVRS) one where
+/// the pressures differ by less than a factor 2 and it lies between them, the two-rarefaction
+/// solution where it lies below both, the two-shock approximation above; a shock moves at its
+/// Rankine-Hugoniot speed at that p*, a rarefaction's head at the sound speed. p* and u* are
+/// the star state between the two waves (the mean of the two sides' p*, Toro eq. 10.75): exact
+/// for an isolated contact, off the exact star state where a rarefaction is averaged
+/// (tests/unit gives the measured errors). gamma = 1 is the isothermal gas.
+inline RiemannResult riemann_hllc(const FluidState &L, const FluidState &R, double gamma)
+{
+  const double floor = RIEMANN_PRESSURE_FLOOR * std::max(L.p, R.p);
+  const double cL = detail::sound_speed(L, gamma), cR = detail::sound_speed(R, gamma);
+  if (gamma > 1.0 && (R.u - L.u) * (gamma - 1.0) >= 2.0 * (cL + cR)) {
+    const double u = 0.5 * (L.u + 2.0 * cL / (gamma - 1.0) + R.u - 2.0 * cR / (gamma - 1.0));
+    return {0.0, u, 0, true, true, false};
+  }
+  const double du = R.u - L.u;
+  const double pmin = std::min(L.p, R.p), pmax = std::max(L.p, R.p);
+  double estimate = 0.5 * (L.p + R.p) - 0.125 * du * (L.rho + R.rho) * (cL + cR);
+  if (estimate < pmin) {    // two rarefactions: their exact solution
+    if (gamma == 1.0) {
+      estimate = std::exp((-du + cL * std::log(L.p) + cR * std::log(R.p)) / (cL + cR));
+    } else {
+      const double a = 0.5 * (gamma - 1.0) / gamma;
+      estimate = std::pow((cL + cR - 0.5 * (gamma - 1.0) * du) /
+                              (cL / std::pow(L.p, a) + cR / std::pow(R.p, a)),
+                          1.0 / a);
+    }
+  } else if (pmax > 2.0 * pmin || estimate > pmax) {    // two shocks (Toro eq. 9.42)
+    const double p0 = std::max(estimate, 0.0);
+    auto g = [&](const FluidState &s) {
+      return std::sqrt(2.0 / ((gamma + 1.0) * s.rho) / (p0 + (gamma - 1.0) / (gamma + 1.0) * s.p));
+    };
+    const double gL = g(L), gR = g(R);
+    estimate = std::max((gL * L.p + gR * R.p - du) / (gL + gR), 0.0);
+  }
+  auto shock_factor = [gamma](double pstar, double p) {
+    return pstar <= p ? 1.0 : std::sqrt(1.0 + 0.5 * (gamma + 1.0) / gamma * (pstar / p - 1.0));
+  };
+  const double SL = L.u - cL * shock_factor(estimate, L.p);
+  const double SR = R.u + cR * shock_factor(estimate, R.p);
+  const double mL = L.rho * (SL - L.u), mR = R.rho * (SR - R.u);    // mass fluxes, mL < 0 < mR
+  const double ustar = (R.p - L.p + mL * L.u - mR * R.u) / (mL - mR);
+  const double pstar = 0.5 * (L.p + R.p + mL * (ustar - L.u) + mR * (ustar - R.u));
+  const bool floored = pstar <= floor;
+  return {floored ? floor : pstar, ustar, 0, true, false, floored};
+}
+
+enum class RiemannSolverKind { Exact, HLLC };
+
+/// the solver a pair style chose: one function per solver, this the one place that picks
+inline RiemannResult solve_riemann(RiemannSolverKind kind, const FluidState &L,
+                                   const FluidState &R, double gamma, double tolerance,
+                                   int max_iterations)
+{
+  if (kind == RiemannSolverKind::HLLC) return riemann_hllc(L, R, gamma);
+  return riemann_exact(L, R, gamma, tolerance, max_iterations);
+}
+
 }    // namespace SPHGodunov
 
 #endif

@@ -62,6 +62,89 @@ template <class Kernel> double gradient_error(double h)
 }
 
 // star states of Toro (2009, table 4.2), gamma = 1.4, to the 5-6 digits tabulated there
+// HLLC against the exact solver: exact where the waves are a contact or a shear alone,
+// within a bound measured per test elsewhere
+static void hllc_tests()
+{
+  // an isolated contact (equal p and u, a density jump) and a uniform state: exact
+  const RiemannResult contact = riemann_hllc({1.0, 0.3, 1.0}, {0.1, 0.3, 1.0}, 1.4);
+  check_below("HLLC contact p*", contact.p - 1.0, 1e-15);
+  check_below("HLLC contact u*", contact.u - 0.3, 1e-15);
+  // a symmetric collision: u* = 0 by symmetry, p* above p
+  const RiemannResult collision = riemann_hllc({1.0, 1.0, 1.0}, {1.0, -1.0, 1.0}, 1.4);
+  check_below("HLLC symmetric u*", collision.u, 1e-15);
+  struct Case {
+    const char *name;
+    FluidState left, right;
+    double gamma, p_bound, u_bound;    // relative to the exact p*, u* against c_L + c_R
+  };
+  // A rarefaction is one wave at its head in HLLC, so its star state is an average of the fan:
+  // measured p* -19.9% and u* -12.8% (of c_L + c_R) on Sod, the "123" floored (exact 1.9e-3),
+  // Toro 3 and 5 -16.1%, -8.6%; isothermal: collision p* -2.5%, double rarefaction -17.6%
+  const Case cases[] = {
+      {"Sod", {1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4, 0.21, 0.135},
+      {"123", {1.0, -2.0, 0.4}, {1.0, 2.0, 0.4}, 1.4, 1.0 + 1e-9, 1e-15},
+      {"Toro 3", {1.0, 0.0, 1000.0}, {1.0, 0.0, 0.01}, 1.4, 0.17, 0.09},
+      {"Toro 5", {1.0, -19.59745, 1000.0}, {1.0, -19.59745, 0.01}, 1.4, 0.17, 0.09},
+      {"isothermal collision", {1.0, 1.0, 1.0}, {1.0, -1.0, 1.0}, 1.0, 0.026, 1e-15},
+      {"isothermal rarefaction", {1.0, -0.5, 1.0}, {1.0, 0.5, 1.0}, 1.0, 0.18, 1e-15},
+  };
+  for (const Case &c : cases) {
+    const RiemannResult exact = riemann_exact(c.left, c.right, c.gamma, 1e-14, 60);
+    const RiemannResult hllc = riemann_hllc(c.left, c.right, c.gamma);
+    const double scale = std::sqrt(c.gamma * c.left.p / c.left.rho) +
+        std::sqrt(c.gamma * c.right.p / c.right.rho);
+    const double ep = hllc.p / exact.p - 1.0, eu = (hllc.u - exact.u) / scale;
+    std::printf("HLLC %s: p* %.6g (exact %.6g, %.2e), u* %.6g (exact %.6g, %.2e)\n", c.name,
+                hllc.p, exact.p, ep, hllc.u, exact.u, eu);
+    check_below(std::string("HLLC p*: ") + c.name, ep, c.p_bound);
+    check_below(std::string("HLLC u*: ") + c.name, eu, c.u_bound);
+  }
+  // vacuum as the exact solver has it
+  const RiemannResult vac = riemann_hllc({1.0, -10.0, 0.4}, {1.0, 10.0, 0.4}, 1.4);
+  check(vac.vacuum && vac.p == 0.0, "HLLC vacuum detected", vac.p, 0.0);
+  // 20000 random pairs (as for the exact solver): never NaN, p* at or above the floor, and
+  // the largest deviations from the exact star state
+  unsigned long long seed = 12345;
+  auto uniform = [&]() {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return double(seed >> 11) / double(1ULL << 53);
+  };
+  double worst_p = 0.0, worst_u = 0.0, worst_p_weak = 0.0;
+  bool finite = true;
+  const double gammas[3] = {1.0, 1.4, 5.0 / 3.0};
+  for (int k = 0; k < 20000; ++k) {
+    const double gamma = gammas[k % 3];
+    const FluidState l{std::pow(10.0, 4 * uniform() - 2), 0.0, std::pow(10.0, 4 * uniform() - 2)};
+    FluidState r{std::pow(10.0, 4 * uniform() - 2), 0.0, std::pow(10.0, 4 * uniform() - 2)};
+    const double scale = std::sqrt(gamma * l.p / l.rho) + std::sqrt(gamma * r.p / r.rho);
+    r.u = (6.0 * uniform() - 3.0) * 0.5 * scale;
+    const RiemannResult exact = riemann_exact(l, r, gamma, 1e-15, 60);
+    const RiemannResult hllc = riemann_hllc(l, r, gamma);
+    finite &= std::isfinite(hllc.p) && std::isfinite(hllc.u) &&
+        (hllc.vacuum || hllc.p >= RIEMANN_PRESSURE_FLOOR * std::max(l.p, r.p));
+    if (exact.vacuum || exact.floored || hllc.vacuum) continue;
+    worst_p = std::max(worst_p, std::fabs(hllc.p / exact.p - 1.0));
+    worst_u = std::max(worst_u, std::fabs(hllc.u - exact.u) / scale);
+    // weak jumps (pressure ratio below 2, |u_R - u_L| below c_L + c_R / 10): second order
+    if (std::max(l.p, r.p) < 2.0 * std::min(l.p, r.p) && std::fabs(r.u) < 0.1 * scale)
+      worst_p_weak = std::max(worst_p_weak, std::fabs(hllc.p / exact.p - 1.0));
+  }
+  // measured: p* 2.38 (relative), u* 2.26 (of c_L + c_R) at worst, both in strong double
+  // rarefactions near vacuum; weak jumps 3.8e-2
+  check(finite, "HLLC random pairs finite and above the floor", 0.0, 0.0);
+  std::printf("HLLC random pairs: p* error %.2e (weak jumps %.2e), u* error %.2e\n", worst_p,
+              worst_p_weak, worst_u);
+  check_below("HLLC random pairs p*", worst_p, 2.4);
+  check_below("HLLC random pairs u*", worst_u, 2.3);
+  check_below("HLLC random weak pairs p*", worst_p_weak, 0.04);
+  // the dispatch gives each solver's own result
+  const RiemannResult via = solve_riemann(RiemannSolverKind::HLLC, {1.0, 0.0, 1.0},
+                                          {0.125, 0.0, 0.1}, 1.4, 1e-6, 40);
+  const RiemannResult direct = riemann_hllc({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
+  check(via.p == direct.p && via.u == direct.u, "solve_riemann dispatches HLLC", via.p, direct.p);
+}
+
 static void riemann_tests()
 {
   struct Case {
@@ -155,6 +238,8 @@ static void riemann_tests()
 
   std::printf("exact solver iterations at tol 1e-6: Sod %d; at 1e-10: 123 %d\n", sod.iterations,
               r123.iterations);
+
+  hllc_tests();
 
   // equation of state
   check_below("ideal gas p", IdealGas::pressure(2.0, 1.5, 5.0 / 3.0) - 2.0, 1e-15);
