@@ -27,6 +27,8 @@ SCHEMES = {
     "godunov/sph order 2": ("gsph2", {}),
     "  limiter minmod": ("gsph2minmod", {}),
     "  limiter pairwise": ("gsph2pairwise", {}),
+    "  solver hllc": ("gsph2hllc", {}),
+    "godunov/sph order 1 hllc": ("gsph1hllc", {}),
     "  volume cubic": ("gsph2cubic", {}),
     "  volume point (GPH)": ("gph", {}),
     "  tolerance 1e-2": ("gsph2", {"rtol": "1e-2"}),

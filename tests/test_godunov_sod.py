@@ -43,10 +43,10 @@ def run_sod(folder, n, scheme, extra=()):
 #          n = 100   1.463e-2    4.771e-2    1.534e-2
 #   sph    n =  50   2.060e-2    8.587e-2    3.319e-2
 #          n = 100   1.490e-2    6.205e-2    2.118e-2
-#   gsph2  n =  50   2.497e-2    9.272e-2    2.986e-2    (solver hllc)
-#          n = 100   1.707e-2    5.219e-2    1.947e-2
-#   gsph1  n =  50   3.633e-2    9.585e-2    4.455e-2    (solver hllc)
-#          n = 100   2.578e-2    6.179e-2    2.787e-2
+#   gsph2  n =  50   2.493e-2    9.262e-2    2.982e-2    (solver hllc)
+#          n = 100   1.705e-2    5.221e-2    1.948e-2
+#   gsph1  n =  50   3.627e-2    9.569e-2    4.448e-2    (solver hllc)
+#          n = 100   2.576e-2    6.159e-2    2.785e-2
 # thresholds 2% above. HLLC's star state averages a rarefaction (tests/unit: p* 20% low on the
 # Sod states), but the pairs of a resolved tube see weak jumps, where it is within 4%: its L1
 # errors are those of the exact solver to 5%.
@@ -58,10 +58,10 @@ MEASURED = {
     ("gsph2minmod", 50): (2.389e-2, 9.781e-2, 2.522e-2),
     ("gsph2minmod", 100): (1.463e-2, 4.771e-2, 1.534e-2),
     ("sph", 50): (2.060e-2, 8.587e-2, 3.319e-2), ("sph", 100): (1.490e-2, 6.205e-2, 2.118e-2),
-    ("gsph2hllc", 50): (2.497e-2, 9.272e-2, 2.986e-2),
-    ("gsph2hllc", 100): (1.707e-2, 5.219e-2, 1.947e-2),
-    ("gsph1hllc", 50): (3.633e-2, 9.585e-2, 4.455e-2),
-    ("gsph1hllc", 100): (2.578e-2, 6.179e-2, 2.787e-2),
+    ("gsph2hllc", 50): (2.493e-2, 9.262e-2, 2.982e-2),
+    ("gsph2hllc", 100): (1.705e-2, 5.221e-2, 1.948e-2),
+    ("gsph1hllc", 50): (3.627e-2, 9.569e-2, 4.448e-2),
+    ("gsph1hllc", 100): (2.576e-2, 6.159e-2, 2.785e-2),
 }
 
 

@@ -129,13 +129,14 @@ inline RiemannResult riemann_exact(const FluidState &L, const FluidState &R, dou
 }
 
 /// HLLC (Toro, Spruce & Speares 1994; Toro 2009, Sec. 10.6) without iteration. The waves'
-/// speeds come from an estimate of p* (Toro 2009, Sec. 10.5.2): the linearised (PVRS) one where
-/// the pressures differ by less than a factor 2 and it lies between them, the two-rarefaction
-/// solution where it lies below both, the two-shock approximation above; a shock moves at its
-/// Rankine-Hugoniot speed at that p*, a rarefaction's head at the sound speed. p* and u* are
-/// the star state between the two waves (the mean of the two sides' p*, Toro eq. 10.75): exact
-/// for an isolated contact, off the exact star state where a rarefaction is averaged
-/// (tests/unit gives the measured errors). gamma = 1 is the isothermal gas.
+/// speeds come from an estimate of p* (as Toro 2009, Sec. 10.5.2): for a weak jump (pressures
+/// within a factor 2, |u_R - u_L| below (c_L + c_R)/4) the acoustic solution, else, from the
+/// linearised (PVRS) estimate, the two-rarefaction solution where that lies below both
+/// pressures and the two-shock approximation above; a shock moves at its Rankine-Hugoniot speed
+/// at that p*, a rarefaction's head at the sound speed. p* and u* are the star state between
+/// the two waves (the mean of the two sides' p*, Toro eq. 10.75): exact for an isolated
+/// contact, off the exact star state where a rarefaction is averaged (tests/unit gives the
+/// measured errors). gamma = 1 is the isothermal gas.
 inline RiemannResult riemann_hllc(const FluidState &L, const FluidState &R, double gamma)
 {
   const double floor = RIEMANN_PRESSURE_FLOOR * std::max(L.p, R.p);
@@ -146,8 +147,15 @@ inline RiemannResult riemann_hllc(const FluidState &L, const FluidState &R, doub
   }
   const double du = R.u - L.u;
   const double pmin = std::min(L.p, R.p), pmax = std::max(L.p, R.p);
-  double estimate = 0.5 * (L.p + R.p) - 0.125 * du * (L.rho + R.rho) * (cL + cR);
-  if (estimate < pmin) {    // two rarefactions: their exact solution
+  double estimate = 0.5 * (L.p + R.p) - 0.125 * du * (L.rho + R.rho) * (cL + cR);    // PVRS
+  const bool weak = pmax < 2.0 * pmin && std::fabs(du) < 0.25 * (cL + cR);
+  if (weak) {
+    // the acoustic solution with each side's impedance rho c (the exact solver's first
+    // guess) suffices for the waves' speeds, without pow or log; PVRS, with the mean rho c of
+    // the two sides, fails across a large density jump
+    const double CL = L.rho * cL, CR = R.rho * cR;
+    estimate = std::max((CR * L.p + CL * R.p - CL * CR * du) / (CL + CR), 0.0);
+  } else if (estimate < pmin) {    // two rarefactions: their exact solution
     if (gamma == 1.0) {
       estimate = std::exp((-du + cL * std::log(L.p) + cR * std::log(R.p)) / (cL + cR));
     } else {
