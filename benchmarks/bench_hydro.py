@@ -1,22 +1,29 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
-"""Benchmark (not a test): microseconds per particle per step of godunov/sph alone, the viscosity
-alone, both (hybrid/overlay), standard SPH, and LAMMPS's own pair sph/idealgas (SPH package,
-atom_style sph) on the same periodic particle set with the same neighbour radius, at about 1e4
-and 4e4 particles, on 1 and 2 MPI ranks, all in one run.
+"""Benchmark (not a test): the cost of godunov/sph alone, the viscosity alone (double and single
+sum), both (hybrid/overlay), standard SPH, and LAMMPS's own SPH package (pair sph/idealgas and
+the viscous sph/taitwater/morris, atom_style sph) on the same periodic particle set, at about
+1e4 and 4e4 particles, on 1 and 2 MPI ranks, all in one run. Like for like: every style's pairs
+are counted in a half list (each pair once: the hub's vector [7] for ours, LAMMPS's half list
+for the SPH package), each cell is the median of --repeat runs, and LAMMPS's styles run both
+with our neighbour radius (3 sqrt2 dx) and with the kernel of its own examples (h = 3 dx).
+Columns: pairs per particle, us per particle per step, ns per pair (the first rank count).
 
 usage: python benchmarks/bench_hydro.py [--sizes 100 200] [--steps 50] [--ranks 1 2]
+                                        [--repeat 3]
 Compare ratios within one run; the machine's load changes absolute numbers.
 """
 
 import argparse
 import os
 import re
+import statistics
 import subprocess
 import sys
 import tempfile
 
 LOOP = re.compile(r"Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 NEIGHS = re.compile(r"Ave neighs/atom = ([\d.]+)")
+PAIRS = re.compile(r"^\s*\d+\s+([\d.eE+-]+)\s*$", re.M)    # thermo: step f_sph[7]
 
 COMMON = """
 units lj
@@ -41,22 +48,22 @@ set group all d_u 0.9
 {pair}
 fix int all sph/godunov/integrate adapt no
 timestep {dt}
-thermo 1000
+thermo_style custom step f_sph[7]
+thermo {steps}
 run {steps}
 """
 
-# LAMMPS's SPH package: Lucy kernel of support h = our neighbour radius, so both have the same
-# neighbour lists; density by its continuity equation (fix sph integrates rho, e, v, x)
+# LAMMPS's SPH package: Lucy kernel of support h (our neighbour radius, or 3 dx as in its
+# examples); density by its continuity equation (fix sph integrates rho, e, v, x)
 LAMMPS_SPH = """
 atom_style sph
 """ + COMMON + """
 set group all sph/rho 1.0
 set group all sph/e {esph}    # energy per particle: m u
-pair_style sph/idealgas
-pair_coeff * * 1.0 {rc}
+{pair}
 fix int all sph
 timestep {dt}
-thermo 1000
+thermo {steps}
 run {steps}
 """
 
@@ -67,9 +74,19 @@ CASES = {
     "godunov/sph + viscosity": ("pair_style hybrid/overlay godunov/sph order 2 sph/viscous/double-sum\n"
                                 "pair_coeff * * godunov/sph 1.6666667\n"
                                 "pair_coeff * * sph/viscous/double-sum 0.01"),
+    "sph/viscous/single-sum": "pair_style sph/viscous/single-sum\npair_coeff * * 0.01",
     "sph/standard": "pair_style sph/standard\npair_coeff * * 1.6666667",
-    "LAMMPS sph/idealgas": None,
 }
+# LAMMPS's styles: (name, pair lines with {h}, the kernel's support as a multiple of dx or
+# None for our neighbour radius)
+LAMMPS_CASES = [
+    ("LAMMPS sph/idealgas", "pair_style sph/idealgas\npair_coeff * * 1.0 {h}", None),
+    ("LAMMPS sph/idealgas (h = 3 dx)", "pair_style sph/idealgas\npair_coeff * * 1.0 {h}", 3.0),
+    ("LAMMPS sph/taitwater/morris", "pair_style sph/taitwater/morris\n"
+                                    "pair_coeff * * 1.0 1.0 0.01 {h}", None),
+    ("LAMMPS sph/taitwater/morris (h = 3 dx)", "pair_style sph/taitwater/morris\n"
+                                               "pair_coeff * * 1.0 1.0 0.01 {h}", 3.0),
+]
 
 
 def run(script_text, ranks):
@@ -83,8 +100,10 @@ def run(script_text, ranks):
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
     os.unlink(path)
     loop_time, _, steps, atoms = LOOP.findall(out)[-1]
-    neighs = NEIGHS.findall(out)
-    return float(loop_time) * 1e6 / (int(steps) * int(atoms)), int(atoms), float(neighs[-1]) if neighs else 0.0
+    # pairs per particle, each once: the hub's [7] (ours) or LAMMPS's half list (its styles)
+    ours = PAIRS.findall(out)
+    pairs = float(ours[-1]) if ours else float(NEIGHS.findall(out)[-1])
+    return float(loop_time) * 1e6 / (int(steps) * int(atoms)), int(atoms), pairs
 
 
 def main():
@@ -92,18 +111,27 @@ def main():
     parser.add_argument("--sizes", type=int, nargs="+", default=[100, 200])
     parser.add_argument("--steps", type=int, default=50)
     parser.add_argument("--ranks", type=int, nargs="+", default=[1, 2])
+    parser.add_argument("--repeat", type=int, default=3)
     args = parser.parse_args()
-    print(f"{'style':26} {'particles':>9} {'neighs':>7} " +
-          " ".join(f"{f'us/p/step {r} rank':>17}" for r in args.ranks))
+    print(f"{'style':40} {'particles':>9} {'pairs':>6} " +
+          " ".join(f"{f'us/p/step {r} rank':>17}" for r in args.ranks) + f" {'ns/pair':>8}")
     for n in args.sizes:
         dx = 1.0 / n
-        fields = dict(density=n * n, mass=dx * dx, esph=0.9 * dx * dx, skin=0.3 * dx, rc=3 * 2 ** 0.5 * dx * 1.02,
+        rc = 3 * 2 ** 0.5 * dx * 1.02
+        fields = dict(density=n * n, mass=dx * dx, esph=0.9 * dx * dx, skin=0.3 * dx, rc=rc,
                       dt=0.1 * dx, steps=args.steps)
-        for name, pair in CASES.items():
-            text = (LAMMPS_SPH if pair is None else OURS).format(pair=pair, **fields)
-            results = [run(text, r) for r in args.ranks]
-            print(f"{name:26} {results[0][1]:9d} {results[0][2]:7.1f} " +
-                  " ".join(f"{r[0]:17.3f}" for r in results), flush=True)
+        texts = [(name, OURS.format(pair=pair, **fields)) for name, pair in CASES.items()]
+        texts += [(name, LAMMPS_SPH.format(pair=pair.format(h=rc if width is None else width * dx),
+                                           **fields)) for name, pair, width in LAMMPS_CASES]
+        for name, text in texts:
+            cells = []
+            for ranks in args.ranks:
+                runs = [run(text, ranks) for _ in range(args.repeat)]
+                cells.append((statistics.median(r[0] for r in runs), runs[0][1], runs[0][2]))
+            cost, atoms, pairs = cells[0]
+            print(f"{name:40} {atoms:9d} {pairs:6.1f} " +
+                  " ".join(f"{c[0]:17.3f}" for c in cells) + f" {1e3 * cost / pairs:8.1f}",
+                  flush=True)
 
 
 if __name__ == "__main__":
