@@ -67,15 +67,19 @@ def single_sum_operator(x, v, m, rho, h, nu, *, smoothed=False, harmonic=False,
 
 def viscous_operator(x, v, m, rho, h, nu, *, symmetric=True, volume="linear",
                      smoothed=False, harmonic=False, zigzag=0.0, mutual=np.sqrt(2.0),
-                     trace=2.0 / 3.0):
+                     trace=2.0 / 3.0, corrected=False):
     """Acceleration (eqs. 15-18) and total-energy rate de/dt (docs/theory.md section 3); with
-    zigzag c the pair term is (1 - c) (double sum) + c (single sum)."""
+    zigzag c the pair term is (1 - c) (double sum) + c (single sum); corrected: G times the
+    inverse of M^cb = -sum_j V_j d^c F d^b."""
     d = separations(x)
     r2 = np.sum(d * d, axis=-1)
     np.fill_diagonal(r2, np.inf)          # no self pair
     _, F = gaussian(r2, h[:, None])       # grad_i W(x_i - x_j, h_i) = F_ij d_ij
     dv = v[None, :, :] - (v[:, None, :] if symmetric else 0.0)   # v_j - v_i
     G = np.einsum("ij,ija,ijb->iab", (m / rho)[None, :] * F, dv, d)
+    if corrected:    # the 2D block (z is 0 in these clouds)
+        moment = -np.einsum("ij,ijc,ijb->icb", (m / rho)[None, :] * F, d[..., :2], d[..., :2])
+        G[:, :2, :2] = np.einsum("iac,icb->iab", G[:, :2, :2], np.linalg.inv(moment))
     sigma = G + np.transpose(G, (0, 2, 1))
     div = np.trace(G, axis1=1, axis2=2)
     for a in range(2):

@@ -79,7 +79,7 @@ ERRORS = [
     ("hub", "pair_style sph/viscous/double-sum\npair_coeff * * -0.1", "kinematic viscosity must be >= 0, not -0.1"),
     ("hub", "pair_style sph/viscous/double-sum\npair_coeff * *", "takes I J nu, got 2 arguments"),
     ("hub", "pair_style sph/viscous/double-sum gradient", "Illegal pair_style sph/viscous/double-sum gradient"),
-    ("hub", "pair_style sph/viscous/double-sum gradient both", "gradient must be symmetric or nonsymmetric, not both"),
+    ("hub", "pair_style sph/viscous/double-sum gradient both", "gradient must be symmetric, nonsymmetric or corrected, not both"),
     ("hub", "pair_style sph/viscous/double-sum colour red", "Unknown pair style sph/viscous/double-sum keyword: colour"),
     ("hub", "pair_style sph/viscous/double-sum volume cubic", "volume must be linear or point, not cubic"),
     ("hub", "pair_style sph/viscous/double-sum viscosity mean", "viscosity must be local, smoothed or harmonic, not mean"),

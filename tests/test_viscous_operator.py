@@ -224,7 +224,8 @@ def disordered_cloud(lmp, pair_options, style="double-sum"):
 @pytest.mark.parametrize("pair_options", [
     "", "gradient nonsymmetric", "volume point", "viscosity smoothed", "viscosity harmonic",
     "nu v_nuv", "zigzag 0.3", "zigzag 0.3 viscosity harmonic",
-    "gradient nonsymmetric volume point viscosity smoothed nu v_nuv"])
+    "gradient nonsymmetric volume point viscosity smoothed nu v_nuv", "gradient corrected",
+    "gradient corrected viscosity harmonic zigzag 0.3"])
 def test_matches_independent_implementation(lmp, pair_options):
     c = disordered_cloud(lmp, pair_options)
     # density pass: rho_i = sum_j m_j W(h_i) (measured 8.9e-16) and h_i = 1.2 (m_i/rho_i)^(1/2)
@@ -236,7 +237,7 @@ def test_matches_independent_implementation(lmp, pair_options):
         symmetric="nonsymmetric" not in pair_options,
         volume="point" if "point" in pair_options else "linear",
         smoothed="smoothed" in pair_options, harmonic="harmonic" in pair_options,
-        zigzag=0.3 if "zigzag" in pair_options else 0.0)
+        zigzag=0.3 if "zigzag" in pair_options else 0.0, corrected="corrected" in pair_options)
     # measured at most 9.6e-16 (acceleration) and 9.2e-16 (de/dt) relative to the maxima
     assert np.abs(c["accel"] - accel).max() / np.abs(accel).max() < 1e-13
     assert np.abs(c["dedt"] - dedt).max() / np.abs(dedt).max() < 1e-13
@@ -318,3 +319,40 @@ def test_repeated_pair_style_line_starts_from_the_defaults(style, options):
         results.append(per_atom(instance, "f"))
         instance.close()
     assert np.array_equal(results[0], results[1])
+
+
+def effective_viscosity_deficit(n, gradient, nu=0.1):
+    """1 - nu_eff/nu of a decaying sine shear v_x = 0.01 sin(2 pi y) on the periodic n x n
+    lattice after 0.3 e-folds, from the decay of its amplitude against exp(-nu k^2 t)."""
+    from lammps import lammps
+    k = 2.0 * np.pi
+    instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    instance.commands_string(lattice_commands(n) + f"""
+        variable vx atom 0.01*sin({k}*y)
+        velocity all set v_vx 0 0 units box
+        pair_style sph/viscous/double-sum gradient {gradient}
+        pair_coeff * * {nu}
+        fix integrate all sph/godunov/integrate until {0.3 / (nu * k * k)}
+        run 1000000
+    """)
+    y, vx = per_atom(instance, "x")[:, 1], per_atom(instance, "v")[:, 0]
+    t = instance.get_thermo("time")
+    instance.close()
+    amplitude = np.sum(vx * np.sin(k * y)) / np.sum(np.sin(k * y) ** 2)
+    return 1.0 + np.log(amplitude / 0.01) / (k * k * t * nu)
+
+
+def test_corrected_gradient_lifts_the_lattice_floor_of_the_viscosity():
+    # The double sum's effective viscosity on a square lattice at h = dx falls short by
+    # a (k dx)^2 + b: the Gaussian's lattice sums of x grad W miss the continuum's identity by
+    # 0.22% at h = dx (0.03% at sqrt2 h), which no resolution removes, and which floors the
+    # Couette convergence (docs/validation.md). Measured deficits at n = 32 / 64: symmetric
+    # 2.882e-2 / 9.526e-3 (b = 3.09e-3), corrected 2.642e-2 / 7.077e-3 (b = 6.3e-4)
+    q = [(2.0 * np.pi / n) ** 2 for n in (32, 64)]
+    floor = {}
+    for gradient in ("symmetric", "corrected"):
+        e = [effective_viscosity_deficit(n, gradient) for n in (32, 64)]
+        slope = (e[0] - e[1]) / (q[0] - q[1])
+        floor[gradient] = e[0] - slope * q[0]
+    assert 2.8e-3 < floor["symmetric"] < 3.4e-3
+    assert 0.0 < floor["corrected"] < 7.5e-4

@@ -14,6 +14,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair.h"
+#include "sph_gradient_correction.h"
 #include "update.h"
 
 #include <algorithm>
@@ -229,13 +230,19 @@ FixSPHGodunov *FixSPHGodunov::find(LAMMPS *lmp, const char *caller)
 void FixSPHGodunov::request_velocity_gradient(GradientForm form, const char *requester)
 {
   auto name = [](GradientForm f) {
-    return f == GradientForm::Symmetric ? "the symmetric one (eq. 15)" : "the nonsymmetric one (eq. 16)";
+    return f == GradientForm::Symmetric ? "the symmetric one (eq. 15)"
+        : f == GradientForm::NonSymmetric ? "the nonsymmetric one (eq. 16)"
+                                           : "the corrected one";
   };
-  if (gradient_requested_ && form != gradient_form_)
+  // the corrected gradient is the symmetric one made exact for linear fields: it serves both
+  auto serves = [](GradientForm have, GradientForm want) {
+    return have == want || (have == GradientForm::Corrected && want == GradientForm::Symmetric);
+  };
+  if (gradient_requested_ && !serves(gradient_form_, form) && !serves(form, gradient_form_))
     error->all(FLERR, "{} needs {} of the velocity gradient, another pair style in force needs "
                "{}; fix sph/godunov computes one", requester, name(form), name(gradient_form_));
+  if (!gradient_requested_ || form == GradientForm::Corrected) gradient_form_ = form;
   gradient_requested_ = true;
-  gradient_form_ = form;
 }
 
 void FixSPHGodunov::set_pressure_source(PressureSource *source, const char *requester)
@@ -848,6 +855,7 @@ void FixSPHGodunov::stop_on_smoothing_length(int i, double h_needed, int neighbo
 /* ----------------------------------------------------------------------
    one pass for the gradients that were asked for, all with W(x_i - x_j, h_i):
    G_i^{ab} = sum_j (m_j/rho_j) (v_j^a - v_i^a) dW/dx_i^b   eq. (15), eq. (16) without - v_i
+              (corrected: eq. 15 times the inverse first moment, sph_gradient_correction.h)
    grad rho_i = sum_j m_j grad_i W                         docs/theory.md section 2
    grad p_i = sum_j (m_j/rho_j) (p_j - p_i) grad_i W
 ------------------------------------------------------------------------- */
@@ -861,7 +869,8 @@ void FixSPHGodunov::compute_gradients(const Kernel &)
   const double *rho = density();
   const double *h = smoothing_length();
   const double *p = pressure_;
-  const double symmetric = gradient_form_ == GradientForm::Symmetric ? 1.0 : 0.0;
+  const double symmetric = gradient_form_ != GradientForm::NonSymmetric ? 1.0 : 0.0;
+  const bool corrected = VELOCITY && gradient_form_ == GradientForm::Corrected;
 
   const NeighbourView neighbours = full_neighbours();
   const int inum = neighbours.inum;
@@ -872,6 +881,7 @@ void FixSPHGodunov::compute_gradients(const Kernel &)
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
     double g[GRADIENT_COMPONENTS] = {0.0};
+    double moment[9] = {0.0};    // -sum_j V_j del (x) F del, the corrected gradient's
     double grho[3] = {0.0, 0.0, 0.0}, gp[3] = {0.0, 0.0, 0.0};
     double vi[3] = {0.0, 0.0, 0.0};
     if (VELOCITY)
@@ -905,10 +915,18 @@ void FixSPHGodunov::compute_gradients(const Kernel &)
           const double dv = weight * (v[j][a] - vi[a]);
           for (int b = 0; b < DIM; ++b) g[3 * a + b] += dv * del[b];
         }
+      if (corrected)
+        for (int c = 0; c < DIM; ++c)
+          for (int b = 0; b < DIM; ++b) moment[3 * c + b] -= weight * del[c] * del[b];
       if (DENSITY)
         for (int b = 0; b < DIM; ++b) grho[b] += mj * f * del[b];
       if (PRESSURE)
         for (int b = 0; b < DIM; ++b) gp[b] += weight * (p[j] - p[i]) * del[b];
+    }
+    if (corrected) {
+      double inverse[9];
+      if (SPHGodunov::invert_moment(moment, DIM, inverse))
+        SPHGodunov::correct_gradient(g, inverse, DIM);
     }
     if (VELOCITY)
       for (int c = 0; c < GRADIENT_COMPONENTS; ++c) velocity_gradient_[i][c] = g[c];

@@ -31,7 +31,9 @@ namespace LAMMPS_NS {
 
 class FixSPHGodunov : public Fix {
  public:
-  enum class GradientForm { Symmetric, NonSymmetric };    // eqs. (15) and (16)
+  // eqs. (15) and (16); Corrected: eq. (15) times the inverse first moment (exact for a
+  // linear field on any arrangement; it serves a request for the symmetric form too)
+  enum class GradientForm { Symmetric, NonSymmetric, Corrected };
 
   /// what a hydrodynamic pair style gives the hub: p and c of atoms 0..n-1 from rho and u
   class PressureSource {

@@ -60,9 +60,11 @@ void PairSPHViscousDoubleSum::settings(int narg, char **arg)
         gradient_form_ = static_cast<int>(FixSPHGodunov::GradientForm::Symmetric);
       else if (value == "nonsymmetric")
         gradient_form_ = static_cast<int>(FixSPHGodunov::GradientForm::NonSymmetric);
+      else if (value == "corrected")
+        gradient_form_ = static_cast<int>(FixSPHGodunov::GradientForm::Corrected);
       else
-        error->all(FLERR, "Pair style sph/viscous/double-sum gradient must be symmetric or "
-                          "nonsymmetric, not {}", value);
+        error->all(FLERR, "Pair style sph/viscous/double-sum gradient must be symmetric, "
+                          "nonsymmetric or corrected, not {}", value);
     } else if (key == "volume") {
       if (value == "linear")
         volume_ = VolumeInterpolation::Linear;

@@ -3,6 +3,7 @@
 // Built and run by tests/test_physics_headers.py; prints "N passed, M failed".
 
 #include "sph_eos.h"
+#include "sph_gradient_correction.h"
 #include "sph_kernel.h"
 #include "sph_point_mass.h"
 #include "sph_riemann.h"
@@ -62,6 +63,63 @@ template <class Kernel> double gradient_error(double h)
 }
 
 // star states of Toro (2009, table 4.2), gamma = 1.4, to the 5-6 digits tabulated there
+// the first-moment correction: inverse of the moment block, and the corrected gradient of a
+// linear field on a small disordered neighbourhood is the field's gradient to round-off
+static void gradient_correction_tests()
+{
+  const double m2[9] = {2.0, 0.5, 0.0, 0.3, 1.5, 0.0, 0.0, 0.0, 0.0};
+  double inv[9];
+  check(invert_moment(m2, 2, inv), "2x2 moment inverts", 0.0, 0.0);
+  check_below("2x2 inverse", inv[0] * m2[0] + inv[1] * m2[3] - 1.0, 1e-15);
+  check_below("2x2 inverse off-diagonal", inv[0] * m2[1] + inv[1] * m2[4], 1e-15);
+  const double m3[9] = {2.0, 0.5, 0.1, 0.3, 1.5, -0.2, 0.05, 0.4, 1.2};
+  check(invert_moment(m3, 3, inv), "3x3 moment inverts", 0.0, 0.0);
+  double worst = 0.0;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      double sum = 0.0;
+      for (int c = 0; c < 3; ++c) sum += m3[3 * a + c] * inv[3 * c + b];
+      worst = std::max(worst, std::fabs(sum - (a == b ? 1.0 : 0.0)));
+    }
+  check_below("3x3 inverse", worst, 1e-15);
+  const double singular[9] = {1.0, 2.0, 0.0, 2.0, 4.0, 0.0, 0.0, 0.0, 0.0};
+  check(!invert_moment(singular, 2, inv) && inv[0] == 1.0 && inv[1] == 0.0,
+        "a singular moment leaves the gradient as it is", inv[0], 1.0);
+  // 12 neighbours at random offsets about x_i = 0 in 2d, the Gaussian's gradient at h = 1,
+  // a linear field v = A x: the SPH gradient is A M (measured 0.25 off), the corrected one A
+  // (measured 2.2e-16)
+  unsigned long long seed = 99;
+  auto uniform = [&]() {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return double(seed >> 11) / double(1ULL << 53);
+  };
+  const double A[4] = {0.3, -1.2, 0.7, 0.25};
+  double g[9] = {0.0}, moment[9] = {0.0};
+  for (int k = 0; k < 12; ++k) {
+    const double del[2] = {-(4.0 * uniform() - 2.0), -(4.0 * uniform() - 2.0)};    // x_i - x_j
+    const double f = GaussianKernel<2>::gradient_factor(del[0] * del[0] + del[1] * del[1], 1.0);
+    const double volume = 0.5 + uniform();
+    for (int a = 0; a < 2; ++a) {
+      const double dv = -(A[2 * a] * del[0] + A[2 * a + 1] * del[1]);    // v_j - v_i
+      for (int b = 0; b < 2; ++b) g[3 * a + b] += volume * f * dv * del[b];
+    }
+    for (int c = 0; c < 2; ++c)
+      for (int b = 0; b < 2; ++b) moment[3 * c + b] -= volume * f * del[c] * del[b];
+  }
+  double raw = 0.0;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) raw = std::max(raw, std::fabs(g[3 * a + b] - A[2 * a + b]));
+  check(invert_moment(moment, 2, inv), "neighbourhood moment inverts", 0.0, 0.0);
+  correct_gradient(g, inv, 2);
+  double corrected = 0.0;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) corrected = std::max(corrected, std::fabs(g[3 * a + b] - A[2 * a + b]));
+  std::printf("linear field on 12 random neighbours: gradient error %.2e, corrected %.2e\n", raw,
+              corrected);
+  check(raw > 0.1, "the uncorrected gradient is off there", raw, 0.1);
+  check_below("the corrected gradient of a linear field", corrected, 1e-14);
+}
+
 // HLLC against the exact solver: exact where the waves are a contact or a shear alone,
 // within a bound measured per test elsewhere
 static void hllc_tests()
@@ -241,6 +299,7 @@ static void riemann_tests()
               r123.iterations);
 
   hllc_tests();
+  gradient_correction_tests();
 
   // equation of state
   check_below("ideal gas p", IdealGas::pressure(2.0, 1.5, 5.0 / 3.0) - 2.0, 1e-15);
