@@ -10,7 +10,8 @@ import numpy as np
 from conftest import EXAMPLES, per_atom, ring_commands, run_lmp
 from lammps import lammps
 from sphgodunov.analytic import (alpha_viscosity, ring_surface_density, ring_time,
-                                 steady_disc_radial_velocity, steady_disc_surface_density)
+                                 steady_disc_radial_velocity, steady_disc_surface_density,
+                                 tapered_steady_disc_surface_density)
 from sphgodunov.disc import alpha_disc, write_data
 from sphgodunov.thin_disc import azimuthal_acceleration, evolve
 
@@ -50,8 +51,7 @@ def test_alpha_disc_samples_the_steady_disc():
     v_phi = (disc["x"] * disc["vy"] - disc["y"] * disc["vx"]) / r
     assert np.abs(v_phi * np.sqrt(r) - 1.0)[r < 1.5].max() < 0.02
     fine = np.linspace(0.2, 3.0, 200001)
-    sigma = disc["mdot"] * steady_disc_surface_density(fine, 1.0, alpha_viscosity(
-        fine, 0.1, 0.1), 0.2) * np.exp(-(fine / 2.0) ** 6)
+    sigma = tapered_steady_disc_surface_density(fine, disc["mdot"], 0.1, 0.1, 0.2, 2.0)
     enclosed = np.concatenate([[0.0], np.cumsum(0.5 * np.diff(fine) * (
         2.0 * np.pi * fine * sigma)[1:] + 0.5 * np.diff(fine) * (2.0 * np.pi * fine * sigma)[:-1])])
     for radius in (0.3, 0.5, 0.8, 1.2, 1.8):
@@ -102,8 +102,7 @@ def test_double_sum_gives_the_torque_of_the_thin_disc(tmp_path):
     r = np.hypot(x[:, 0], x[:, 1])
     a_phi = (x[:, 0] * f[:, 1] - x[:, 1] * f[:, 0]) / r / m
     nu = lambda rr: alpha_viscosity(rr, 0.1, 0.1)
-    sigma = lambda rr: disc["mdot"] * steady_disc_surface_density(rr, 1.0, nu(rr), 0.2) * np.exp(
-        -(rr / 2.0) ** 6)
+    sigma = lambda rr: tapered_steady_disc_surface_density(rr, disc["mdot"], 0.1, 0.1, 0.2, 2.0)
     exact = azimuthal_acceleration(r, sigma, nu)
     for lo, hi in ((0.3, 0.5), (0.5, 0.7), (0.7, 0.9), (0.9, 1.2)):
         band = (r >= lo) & (r < hi)

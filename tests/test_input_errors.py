@@ -25,6 +25,8 @@ mass 1 1.0
 
 SETUPS = {
     "box": RANDOM_ATOMS,                                  # atoms, no SPH styles
+    "spheres": RANDOM_ATOMS.replace("atom_style atomic", "atom_style sphere").replace(
+        "mass 1 1.0", "set type 1 mass 1.0"),             # the same atoms with a radius
     "hub": lattice_commands(8),                           # an 8 x 8 lattice and fix sph/godunov
     "one atom": RANDOM_ATOMS.replace("create_atoms 1 random 20 4711 box",
                                      "create_atoms 1 single 0.5 0.5 0").replace("mass 1 1.0",
@@ -185,6 +187,10 @@ ERRORS = [
     ("box", "fix sph all sph/godunov cutoff 0.27 lists own", "lists must be cutoff or support, not own"),
     ("box", "fix sph all sph/godunov cutoff 0.27 margin 0", "margin must be in (0, 1], not 0"),
     ("hub", "pair_style godunov/sph solver roe", "solver must be exact or hllc, not roe"),
+    ("spheres", "neighbor 0.01 multi\nneigh_modify collection/interval 2 0.1 0.2\n"
+                "fix sph all sph/godunov cutoff 0.27 lists support\n" + VISCOUS + "run 0",
+     "the largest interval of neigh_modify collection/interval is 0.2, below twice the cutoff"),
+
     ("hub", "neighbor 0.01 multi\nneigh_modify collection/interval 2 0.1 0.5\n" + VISCOUS + "run 0",
      "neigh_modify collection/interval sorts the atoms by their radius, which only lists support"),
 ]

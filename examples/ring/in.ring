@@ -10,6 +10,7 @@
 #          [-var viscous double-sum|single-sum|none] [-var hcap 0.06] [-var tauend 0.168]
 #          [-var vopts "zigzag 0.1"] [-var order 1] [-var cs 0.03] [-var cvisc 0.03]
 #          [-var soften 0.05] [-var cacc 0.1] [-var external euler] [-var lists cutoff]
+#          [-var margin 0.1]
 #   about 1.5 minutes on one core to tau = 0.168 (docs/disc.md gives what it shows)
 
 # ---- parameters (override with -var NAME VALUE) ----
@@ -26,6 +27,7 @@ variable cacc    index 0.25       # the gravity's step limit dt <= cacc sqrt(h/|
 variable external index verlet    # how the gravity kicks: verlet (second order) or euler (first)
 variable lists   index support    # neighbour lists that follow each particle's support, or one
                                   # cutoff for all (docs/disc.md, "Cost")
+variable margin  index 0.05       # lists support: how far a list reaches beyond the support
 variable eta     index 1.0        # h = eta (m/rho)^(1/2)
 variable tau0    index 0.016      # tau of the initial state
 variable tauend  index 0.168      # run to this tau
@@ -52,7 +54,7 @@ neigh_modify    every 1 delay 0 check yes one 10000 page 100000 &
                 collection/interval 6 $(0.25*v_rc) $(0.32*v_rc) $(0.4*v_rc) $(0.6*v_rc) &
                 $(1.0*v_rc) $(2.0*v_rc)
 
-fix             sph all sph/godunov cutoff ${rc} eta ${eta} hcap yes lists ${lists}
+fix             sph all sph/godunov cutoff ${rc} eta ${eta} hcap yes lists ${lists} margin ${margin}
 # the pair styles of the chosen viscosity (labels: LAMMPS's if compares no strings with '-')
 jump            SELF pair_${viscous}
 label           pair_none

@@ -131,6 +131,15 @@ def steady_disc_surface_density(r, mdot, nu, r_in):
     return mdot / (3.0 * np.pi * nu) * (1.0 - np.sqrt(r_in / r))
 
 
+def tapered_steady_disc_surface_density(r, mdot, alpha, cs, r_in, r_taper, gm=1.0):
+    """The steady alpha disc times exp(-(r/r_taper)^6), the initial state of
+    sphgodunov.disc.alpha_disc: a smooth outer edge in rotational equilibrium."""
+    r = np.asarray(r, dtype=float)
+    nu = alpha_viscosity(r, alpha, cs, gm)
+    return steady_disc_surface_density(np.maximum(r, r_in), mdot, nu, r_in) * np.exp(
+        -(r / r_taper) ** 6)
+
+
 def steady_disc_radial_velocity(r, nu, r_in):
     """The inflow of the steady disc, v_r = -mdot/(2 pi r Sigma) = -(3 nu/(2 r))/(1 -
     sqrt(r_in/r)): the same mass flux mdot through every radius."""

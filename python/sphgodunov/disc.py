@@ -16,7 +16,7 @@ import argparse
 import numpy as np
 
 from .analytic import (alpha_viscosity, ring_radial_velocity, ring_surface_density,
-                       steady_disc_radial_velocity, steady_disc_surface_density)
+                       steady_disc_radial_velocity, tapered_steady_disc_surface_density)
 
 GOLDEN = 0.5 * (np.sqrt(5.0) - 1.0)
 
@@ -106,8 +106,7 @@ def alpha_disc(n_particles=10000, alpha=0.1, cs=0.1, gm=1.0, mass=1.0, r_in=0.2,
     rotation with the pressure correction. Returns a dict of x, y, vx, vy, m,
     mass_dropped and mdot, the accretion rate of the steady disc."""
     nu = lambda r: alpha_viscosity(r, alpha, cs, gm)
-    shape = lambda r: steady_disc_surface_density(np.maximum(r, r_in), 1.0, nu(r), r_in) * np.exp(
-        -(np.asarray(r) / r_taper) ** 6)
+    shape = lambda r: tapered_steady_disc_surface_density(r, 1.0, alpha, cs, r_in, r_taper, gm)
     # the disc ends where pressure would carry half the weight of the steepening taper
     fine = np.linspace(r_in * 1.0001, r_max, 200001)
     support = cs * cs * np.gradient(np.log(shape(fine)), np.log(fine)) / (gm / fine)

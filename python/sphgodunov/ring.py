@@ -11,15 +11,19 @@ from .analytic import ring_radial_velocity, ring_surface_density
 from .couette import read_dump
 
 
+def with_polar(snap):
+    """The dump columns with the radius r and the radial velocity v_r about the origin added."""
+    snap["r"] = np.hypot(snap["x"], snap["y"])
+    snap["vr"] = (snap["x"] * snap["vx"] + snap["y"] * snap["vy"]) / snap["r"]
+    return snap
+
+
 def snapshots(folder):
     """{tau: dump columns} of every ring_<tau>.dump in folder, with r and v_r added."""
     result = {}
     for path in glob.glob(os.path.join(folder, "ring_*.dump")):
         tau = float(os.path.basename(path)[len("ring_"):-len(".dump")])
-        snap = read_dump(path)
-        snap["r"] = np.hypot(snap["x"], snap["y"])
-        snap["vr"] = (snap["x"] * snap["vx"] + snap["y"] * snap["vy"]) / snap["r"]
-        result[tau] = snap
+        result[tau] = with_polar(read_dump(path))
     return dict(sorted(result.items()))
 
 

@@ -10,7 +10,7 @@ import numpy as np
 
 from .analytic import alpha_viscosity, steady_disc_surface_density
 from .couette import read_dump
-from .ring import radial_profile
+from .ring import radial_profile, with_polar
 
 
 def snapshots(folder):
@@ -21,10 +21,7 @@ def snapshots(folder):
         with open(path) as f:
             lines = f.readlines()
         time = float(lines[lines.index("ITEM: TIME\n") + 1])
-        snap = read_dump(path)
-        snap["r"] = np.hypot(snap["x"], snap["y"])
-        snap["vr"] = (snap["x"] * snap["vx"] + snap["y"] * snap["vy"]) / snap["r"]
-        result[time] = snap
+        result[time] = with_polar(read_dump(path))
     return dict(sorted(result.items()))
 
 

@@ -63,10 +63,9 @@ def alpha_disc_reference(times, alpha=0.1, cs=0.1, mdot=None, r_in=0.2, r_taper=
                          cells=1000, gm=1.0):
     """The thin-disc evolution of the initial state of sphgodunov.disc.alpha_disc (the steady
     disc with its outer taper): {t: (r, Sigma, (r_edges, Mdot), accreted)}."""
-    from .analytic import steady_disc_surface_density
+    from .analytic import tapered_steady_disc_surface_density
     nu = lambda r: alpha_viscosity(r, alpha, cs, gm)
-    sigma0 = lambda r: mdot * steady_disc_surface_density(r, 1.0, nu(r), r_in) * np.exp(
-        -(r / r_taper) ** 6)
+    sigma0 = lambda r: tapered_steady_disc_surface_density(r, mdot, alpha, cs, r_in, r_taper, gm)
     return evolve(sigma0, nu, r_in, r_out, [0.0] + list(times) if times[0] > 0 else times,
                   cells=cells)
 

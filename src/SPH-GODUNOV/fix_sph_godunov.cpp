@@ -54,7 +54,7 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     nmax_density_gradient_(0), nmax_pressure_gradient_(0), nmax_hydro_(0),
     comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), viscous_scale_local_(0.0),
     signal_scale_local_(0.0), last_iterations_(0), last_passes_(0), last_iterated_(0),
-    last_capped_(0), last_outgrown_(0), centring_dt_(0.0)
+    last_capped_(0), last_outgrown_(0), last_near_reach_(0), centring_dt_(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sph_godunov);
   if (igroup != 0) error->all(FLERR, "Fix sph/godunov must use group all, not {}", arg[1]);
@@ -287,6 +287,14 @@ void FixSPHGodunov::init()
   collect_requests();    // the SPH styles' cutoff is this fix's, so the pair cutoff covers it
   // the SPH pair styles size atoms by radius for neighbor multi (Pair::finitecutflag), a
   // radius that only lists support keeps
+  // LAMMPS sorts atoms into collections by their diameter 2 r_i, which reaches 2 W_max - W_min
+  if (neighbor->interval_collection_flag && support_lists_ && neighbor->ncollections > 0 &&
+      neighbor->collection2cut[neighbor->ncollections - 1] < 2.0 * cutoff_ * (1.0 - 1.0e-9))
+    error->all(FLERR, "Fix sph/godunov lists support: the largest interval of neigh_modify "
+               "collection/interval is {}, below twice the cutoff ({}), which the atoms' "
+               "diameters (twice the radius the hub sets) may reach; end the intervals at {}",
+               neighbor->collection2cut[neighbor->ncollections - 1], 2.0 * cutoff_,
+               2.0 * cutoff_);
   if (neighbor->interval_collection_flag && !support_lists_)
     error->all(FLERR, "Fix sph/godunov: neigh_modify collection/interval sorts the atoms by "
                "their radius, which only lists support sets to the kernel support; use lists "
@@ -372,10 +380,7 @@ void FixSPHGodunov::size_lists_to_supports()
   const double *h = smoothing_length();
   double *radius = atom->radius;
   const int nlocal = atom->nlocal;
-  double support = 0.0;
-  SPHGodunov::with_kernel(kernel_, domain->dimension,
-                          [&](auto kernel) { support = decltype(kernel)::support; });
-  const double scale = (1.0 + margin_) * support * mutual_factor_;
+  const double scale = (1.0 + margin_) * kernel_support() * mutual_factor_;
   // an atom without a smoothing length yet (a new run) may need the whole cutoff; its list is
   // made again once h is known
   double local[2] = {cutoff_, 0.0}, global[2];
@@ -502,22 +507,22 @@ double FixSPHGodunov::list_reach(int i) const
   return support_lists_ ? atom->radius[i] + half_least_reach_ : cutoff_;
 }
 
-/// lists support: a list is built for the next step if a support came within half the margin
-/// of its reach, or if the lists were made before h was known (every rank must agree, so one
-/// reduction)
-void FixSPHGodunov::request_rebuild_if_outgrown()
+/// the kernel's support in units of h (3 for the Gaussian, 2 for the spline)
+double FixSPHGodunov::kernel_support() const
 {
-  const double *h = smoothing_length();
   double support = 0.0;
   SPHGodunov::with_kernel(kernel_, domain->dimension,
                           [&](auto kernel) { support = decltype(kernel)::support; });
-  const double scale = (1.0 + 0.5 * margin_) * support * mutual_factor_;
-  int outgrown = last_outgrown_ > 0 || lists_before_h_;
+  return support;
+}
+
+/// lists support: a list is built for the next step if the density pass found a support within
+/// half the margin of its reach, or if the lists were made before h was known (every rank must
+/// agree, so one reduction)
+void FixSPHGodunov::request_rebuild_if_outgrown()
+{
+  int outgrown = last_near_reach_ > 0 || lists_before_h_;
   lists_before_h_ = false;
-  for (int i = 0; i < atom->nlocal && !outgrown; ++i) {
-    const double reach = list_reach(i);
-    outgrown = reach < cutoff_ && scale * h[i] > reach;
-  }
   int any = 0;
   MPI_Allreduce(&outgrown, &any, 1, MPI_INT, MPI_MAX, world);
   if (any) next_reneighbor = update->ntimestep + 1;
@@ -703,7 +708,7 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
   const int *numneigh = neighbours.numneigh;
   int *const *firstneigh = neighbours.firstneigh;
   last_iterations_ = 0;
-  bigint passes = 0, iterated = 0, capped = 0, outgrown = 0;
+  bigint passes = 0, iterated = 0, capped = 0, outgrown = 0, near_reach = 0;
 
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
@@ -804,6 +809,7 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
     }
     capped += at_cap && !list_limited;
     outgrown += at_cap && list_limited;
+    near_reach += list_limited && hh * (1.0 + 0.5 * margin_) > hlimit;
     rho[i] = rr;
     h[i] = hh;
     last_iterations_ = std::max(last_iterations_, iter);
@@ -814,6 +820,7 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
   last_iterated_ = iterated;
   last_capped_ = capped;
   last_outgrown_ = outgrown;
+  last_near_reach_ = near_reach;
 }
 
 /* ----------------------------------------------------------------------

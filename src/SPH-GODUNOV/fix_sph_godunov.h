@@ -230,6 +230,7 @@ class FixSPHGodunov : public Fix {
   bigint last_passes_, last_iterated_;    // passes and atoms iterated in the last step (local)
   bigint last_capped_;           // atoms held at the largest h in the last step (local)
   bigint last_outgrown_;         // atoms held at the reach of their list in the last step
+  bigint last_near_reach_;       // atoms whose support came within margin/2 of their reach
   double centring_dt_;           // 0 until the integrator plans or takes a step
   // per-atom neighbour buffers of the kernel sums (squared distances, masses, kernel values)
   std::vector<double> work_rsq_, work_mass_, work_kernel_;
@@ -245,6 +246,7 @@ class FixSPHGodunov : public Fix {
   void size_lists_to_supports();
   double list_reach(int i) const;
   void request_rebuild_if_outgrown();
+  double kernel_support() const;
   void trim_lists();
   NeighbourView full_neighbours() const;
   template <class Kernel> void compute_density(const Kernel &);

@@ -63,6 +63,21 @@ namespace detail {
     return std::sqrt(gamma * s.p / s.rho);
   }
 
+  /// the two states part fast enough to leave a vacuum between them (gamma > 1)
+  inline bool opens_vacuum(const FluidState &L, const FluidState &R, double gamma, double cL,
+                           double cR)
+  {
+    return gamma > 1.0 && (R.u - L.u) * (gamma - 1.0) >= 2.0 * (cL + cR);
+  }
+
+  /// p* = 0 there, u* midway between the two rarefactions' tails
+  inline RiemannResult vacuum(const FluidState &L, const FluidState &R, double gamma, double cL,
+                              double cR)
+  {
+    const double u = 0.5 * (L.u + 2.0 * cL / (gamma - 1.0) + R.u - 2.0 * cR / (gamma - 1.0));
+    return {0.0, u, 0, true, true, false};
+  }
+
 }    // namespace detail
 
 /// Exact solver by Newton iteration on the Lagrangian wave curves (van Leer 1997): acoustic
@@ -73,10 +88,7 @@ inline RiemannResult riemann_exact(const FluidState &L, const FluidState &R, dou
   const double floor = RIEMANN_PRESSURE_FLOOR * std::max(L.p, R.p);
   const double cL = detail::sound_speed(L, gamma), cR = detail::sound_speed(R, gamma);
 
-  if (gamma > 1.0 && (R.u - L.u) * (gamma - 1.0) >= 2.0 * (cL + cR)) {
-    const double u = 0.5 * (L.u + 2.0 * cL / (gamma - 1.0) + R.u - 2.0 * cR / (gamma - 1.0));
-    return {0.0, u, 0, true, true, false};
-  }
+  if (detail::opens_vacuum(L, R, gamma, cL, cR)) return detail::vacuum(L, R, gamma, cL, cR);
 
   const double CL = L.rho * cL, CR = R.rho * cR;    // Lagrangian sound speeds sqrt(gamma p rho)
   const double inv_CLR = 1.0 / (CL + CR);
@@ -141,10 +153,7 @@ inline RiemannResult riemann_hllc(const FluidState &L, const FluidState &R, doub
 {
   const double floor = RIEMANN_PRESSURE_FLOOR * std::max(L.p, R.p);
   const double cL = detail::sound_speed(L, gamma), cR = detail::sound_speed(R, gamma);
-  if (gamma > 1.0 && (R.u - L.u) * (gamma - 1.0) >= 2.0 * (cL + cR)) {
-    const double u = 0.5 * (L.u + 2.0 * cL / (gamma - 1.0) + R.u - 2.0 * cR / (gamma - 1.0));
-    return {0.0, u, 0, true, true, false};
-  }
+  if (detail::opens_vacuum(L, R, gamma, cL, cR)) return detail::vacuum(L, R, gamma, cL, cR);
   const double du = R.u - L.u;
   const double pmin = std::min(L.p, R.p), pmax = std::max(L.p, R.p);
   double estimate = 0.5 * (L.p + R.p) - 0.125 * du * (L.rho + R.rho) * (cL + cR);    // PVRS

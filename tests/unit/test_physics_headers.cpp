@@ -63,6 +63,28 @@ template <class Kernel> double gradient_error(double h)
 }
 
 // star states of Toro (2009, table 4.2), gamma = 1.4, to the 5-6 digits tabulated there
+// the 20000 random Riemann problems both solvers are tested on (densities and pressures over
+// 4 decades, relative velocities up to +-3 (c_L + c_R)/2, gamma 1, 1.4, 5/3 in turn), and the
+// generator of other random test data
+struct RandomPairs {
+  static constexpr int count = 20000;
+  unsigned long long seed = 12345;
+  double uniform()
+  {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return double(seed >> 11) / double(1ULL << 53);
+  }
+  void next(int k, double &gamma, FluidState &l, FluidState &r, double &scale)
+  {
+    const double gammas[3] = {1.0, 1.4, 5.0 / 3.0};
+    gamma = gammas[k % 3];
+    l = {std::pow(10.0, 4 * uniform() - 2), 0.0, std::pow(10.0, 4 * uniform() - 2)};
+    r = {std::pow(10.0, 4 * uniform() - 2), 0.0, std::pow(10.0, 4 * uniform() - 2)};
+    scale = std::sqrt(gamma * l.p / l.rho) + std::sqrt(gamma * r.p / r.rho);
+    r.u = (6.0 * uniform() - 3.0) * 0.5 * scale;
+  }
+};
+
 // the first-moment correction: inverse of the moment block, and the corrected gradient of a
 // linear field on a small disordered neighbourhood is the field's gradient to round-off
 static void gradient_correction_tests()
@@ -88,11 +110,9 @@ static void gradient_correction_tests()
   // 12 neighbours at random offsets about x_i = 0 in 2d, the Gaussian's gradient at h = 1,
   // a linear field v = A x: the SPH gradient is A M (measured 0.25 off), the corrected one A
   // (measured 2.2e-16)
-  unsigned long long seed = 99;
-  auto uniform = [&]() {
-    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
-    return double(seed >> 11) / double(1ULL << 53);
-  };
+  RandomPairs random;
+  random.seed = 99;
+  auto uniform = [&]() { return random.uniform(); };
   const double A[4] = {0.3, -1.2, 0.7, 0.25};
   double g[9] = {0.0}, moment[9] = {0.0};
   for (int k = 0; k < 12; ++k) {
@@ -163,20 +183,13 @@ static void hllc_tests()
   check(vac.vacuum && vac.p == 0.0, "HLLC vacuum detected", vac.p, 0.0);
   // 20000 random pairs (as for the exact solver): never NaN, p* at or above the floor, and
   // the largest deviations from the exact star state
-  unsigned long long seed = 12345;
-  auto uniform = [&]() {
-    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
-    return double(seed >> 11) / double(1ULL << 53);
-  };
+  RandomPairs pairs;
   double worst_p = 0.0, worst_u = 0.0, worst_p_weak = 0.0;
   bool finite = true;
-  const double gammas[3] = {1.0, 1.4, 5.0 / 3.0};
-  for (int k = 0; k < 20000; ++k) {
-    const double gamma = gammas[k % 3];
-    const FluidState l{std::pow(10.0, 4 * uniform() - 2), 0.0, std::pow(10.0, 4 * uniform() - 2)};
-    FluidState r{std::pow(10.0, 4 * uniform() - 2), 0.0, std::pow(10.0, 4 * uniform() - 2)};
-    const double scale = std::sqrt(gamma * l.p / l.rho) + std::sqrt(gamma * r.p / r.rho);
-    r.u = (6.0 * uniform() - 3.0) * 0.5 * scale;
+  for (int k = 0; k < RandomPairs::count; ++k) {
+    double gamma, scale;
+    FluidState l, r;
+    pairs.next(k, gamma, l, r, scale);
     const RiemannResult exact = riemann_exact(l, r, gamma, 1e-15, 60);
     const RiemannResult hllc = riemann_hllc(l, r, gamma);
     finite &= std::isfinite(hllc.p) && std::isfinite(hllc.u) &&
@@ -269,20 +282,13 @@ static void riemann_tests()
   // a tolerance is kept: 20000 random pairs (densities and pressures over 4 decades, relative
   // velocities up to +-3 c, gamma 1, 1.4, 5/3) at tolerance 1e-6 against the same solver at
   // 1e-15; measured largest relative error of p* 4.6e-8, of u* (against c_L + c_R) 1.5e-8
-  unsigned long long seed = 12345;
-  auto uniform = [&]() {
-    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
-    return double(seed >> 11) / double(1ULL << 53);
-  };
+  RandomPairs pairs;
   double worst_p = 0.0, worst_u = 0.0;
   long total_iterations = 0;
-  const double gammas[3] = {1.0, 1.4, 5.0 / 3.0};
-  for (int k = 0; k < 20000; ++k) {
-    const double gamma = gammas[k % 3];
-    const FluidState l{std::pow(10.0, 4 * uniform() - 2), 0.0, std::pow(10.0, 4 * uniform() - 2)};
-    FluidState r{std::pow(10.0, 4 * uniform() - 2), 0.0, std::pow(10.0, 4 * uniform() - 2)};
-    const double scale = std::sqrt(gamma * l.p / l.rho) + std::sqrt(gamma * r.p / r.rho);
-    r.u = (6.0 * uniform() - 3.0) * 0.5 * scale;
+  for (int k = 0; k < RandomPairs::count; ++k) {
+    double gamma, scale;
+    FluidState l, r;
+    pairs.next(k, gamma, l, r, scale);
     const RiemannResult loose = riemann_exact(l, r, gamma, 1e-6, 40);
     const RiemannResult tight = riemann_exact(l, r, gamma, 1e-15, 60);
     if (loose.vacuum || tight.floored) continue;
@@ -293,7 +299,7 @@ static void riemann_tests()
   check(worst_p < 1e-6, "random pairs: p* within the tolerance", worst_p, 1e-6);
   check(worst_u < 1e-6, "random pairs: u* within the tolerance", worst_u, 1e-6);
   std::printf("random pairs at tol 1e-6: p* error %.2e, u* error %.2e, %.2f iterations on average\n",
-              worst_p, worst_u, total_iterations / 20000.0);
+              worst_p, worst_u, total_iterations / double(RandomPairs::count));
 
   std::printf("exact solver iterations at tol 1e-6: Sod %d; at 1e-10: 123 %d\n", sod.iterations,
               r123.iterations);
