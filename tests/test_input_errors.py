@@ -148,6 +148,17 @@ ERRORS = [
     ("hub", "fix int all sph/godunov/integrate until soon", "Expected floating point parameter instead of 'soon'"),
     ("box", "pair_style zero 0.1\npair_coeff * *\nfix int all sph/godunov/integrate\nrun 0",
      "Fix sph/godunov/integrate requires fix sph/godunov"),
+    ("hub", "fix int all sph/godunov/integrate rkl2 1",
+     "rkl2 takes the most stages per step, 2 or more (0: the explicit step), not 1"),
+    ("hub", "fix int all sph/godunov/integrate rkl2 -3",
+     "rkl2 takes the most stages per step, 2 or more (0: the explicit step), not -3"),
+    ("hub", "fix int all sph/godunov/integrate rkl2 many",
+     "Expected integer parameter instead of 'many'"),
+    ("hub", GODUNOV + "fix int all sph/godunov/integrate rkl2 8\nrun 0",
+     "rkl2 substeps the viscous forces, but pair style godunov/sph has no viscous style"),
+    ("hub", VISCOUS + "fix int all sph/godunov/integrate rkl2 8\n"
+            "fix grow all deform 1 x erate 0.01 remap v\nrun 0",
+     "forwards the ghosts' velocities as they are, which fix deform remap v would shift"),
     ("hub", "fix int all sph/godunov/integrate external leapfrog",
      "external must be verlet or euler, not leapfrog"),
     ("hub", VISCOUS + "fix int all sph/godunov/integrate\nfix wall all sph/godunov/block vx 0.0\n"

@@ -50,6 +50,8 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     pressure_(nullptr), sound_speed_(nullptr), gradient_requested_(false),
     density_gradient_requested_(false), pressure_gradient_requested_(false),
     time_centring_requested_(false), gradient_form_(GradientForm::Symmetric),
+    requester_viscous_(false), hydro_velocity_gradient_(false), viscous_substeps_(false),
+    in_viscous_stage_(false), stage_force_(nullptr), stage_energy_rate_(nullptr), nmax_stage_(0),
     pressure_source_(nullptr), planner_(nullptr), nmax_(0), nmax_velocity_gradient_(0),
     nmax_density_gradient_(0), nmax_pressure_gradient_(0), nmax_hydro_(0),
     comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), viscous_scale_local_(0.0),
@@ -160,6 +162,8 @@ FixSPHGodunov::~FixSPHGodunov()
   memory->destroy(pressure_gradient_);
   memory->destroy(pressure_);
   memory->destroy(sound_speed_);
+  memory->destroy(stage_force_);
+  memory->destroy(stage_energy_rate_);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -243,6 +247,7 @@ void FixSPHGodunov::request_velocity_gradient(GradientForm form, const char *req
                "{}; fix sph/godunov computes one", requester, name(form), name(gradient_form_));
   if (!gradient_requested_ || form == GradientForm::Corrected) gradient_form_ = form;
   gradient_requested_ = true;
+  if (!requester_viscous_) hydro_velocity_gradient_ = true;
 }
 
 void FixSPHGodunov::set_pressure_source(PressureSource *source, const char *requester)
@@ -315,14 +320,19 @@ void FixSPHGodunov::init()
 void FixSPHGodunov::collect_requests()
 {
   gradient_requested_ = density_gradient_requested_ = pressure_gradient_requested_ = false;
+  hydro_velocity_gradient_ = false;
   time_centring_requested_ = false;
   gradient_form_ = GradientForm::Symmetric;
   pressure_source_ = nullptr;
+  viscous_styles_.clear();
   int clients = 0;
   for (Pair *style : pair_styles_in_force(force))
     if (auto client = dynamic_cast<Client *>(style)) {
       client->check_type_pairs();
+      requester_viscous_ = client->viscous();
       client->add_requests(*this);
+      requester_viscous_ = false;
+      if (client->viscous()) viscous_styles_.push_back(style);
       ++clients;
     }
   if (clients == 0)
@@ -347,6 +357,14 @@ void FixSPHGodunov::collect_requests()
                      "limits; use fix sph/godunov/integrate", fix->id, fix->style);
     }
   }
+  viscous_substeps_ = planner_ && planner_->substeps_viscosity();
+  if (viscous_substeps_ && viscous_styles_.empty())
+    error->all(FLERR, "Fix sph/godunov/integrate rkl2 substeps the viscous forces, but pair style "
+               "{} has no viscous style (sph/viscous/double-sum or sph/viscous/single-sum); "
+               "drop rkl2", force->pair_style);
+  if (viscous_substeps_ && domain->deform_vremap)
+    error->all(FLERR, "Fix sph/godunov/integrate rkl2 forwards the ghosts' velocities as they are, "
+               "which fix deform remap v would shift; use remap x or no rkl2");
 }
 
 void FixSPHGodunov::init_list(int, NeighList *ptr)
@@ -579,10 +597,11 @@ void FixSPHGodunov::pre_force(int)
     pressure_source_->pressure_and_sound_speed(nall, density(), internal_energy(), pressure_,
                                                sound_speed_);
 
-  if (gradient_requested_ || density_gradient_requested_ || pressure_gradient_requested_) {
+  const bool velocity = velocity_gradient_in_force_pass();
+  if (velocity || density_gradient_requested_ || pressure_gradient_requested_) {
     SPHGodunov::with_kernel(kernel_, dim, [&](auto kernel) {
       using K = decltype(kernel);
-      const int which = 4 * gradient_requested_ + 2 * density_gradient_requested_ +
+      const int which = 4 * velocity + 2 * density_gradient_requested_ +
           pressure_gradient_requested_;
       switch (which) {
         case 1: compute_gradients<K, false, false, true>(kernel); break;
@@ -662,8 +681,47 @@ void FixSPHGodunov::check_state()
 
 int FixSPHGodunov::gradient_comm_size() const
 {
-  return GRADIENT_COMPONENTS * gradient_requested_ + 3 * density_gradient_requested_ +
-      3 * pressure_gradient_requested_;
+  return GRADIENT_COMPONENTS * velocity_gradient_in_force_pass() +
+      3 * density_gradient_requested_ + 3 * pressure_gradient_requested_;
+}
+
+/// with the viscous forces in the integrator's stages, the step's gradient pass computes G
+/// only for a hydro style that reads it (second-order godunov/sph)
+bool FixSPHGodunov::velocity_gradient_in_force_pass() const
+{
+  return gradient_requested_ && (!viscous_substeps_ || hydro_velocity_gradient_);
+}
+
+/* ----------------------------------------------------------------------
+   one evaluation of the viscous styles for the integrator's stages: x, rho,
+   h and the lists are those of the step's force evaluation; v changed
+------------------------------------------------------------------------- */
+
+void FixSPHGodunov::evaluate_viscous_rates()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  comm_stage_ = CommStage::Velocity;
+  comm->forward_comm(this, 3);
+  if (gradient_requested_) {
+    SPHGodunov::with_kernel(kernel_, domain->dimension, [&](auto kernel) {
+      compute_gradients<decltype(kernel), true, false, false>(kernel);
+    });
+    comm_stage_ = CommStage::VelocityGradient;
+    comm->forward_comm(this, GRADIENT_COMPONENTS);
+  }
+  // the viscous styles add to what sph_force() and energy_rate() point at: the stage buffers
+  std::swap(sph_force_, stage_force_);
+  std::swap(energy_rate_, stage_energy_rate_);
+  for (int i = 0; i < nall; ++i) {
+    energy_rate_[i] = 0.0;
+    sph_force_[i][0] = sph_force_[i][1] = sph_force_[i][2] = 0.0;
+  }
+  in_viscous_stage_ = true;
+  for (Pair *style : viscous_styles_) style->compute(0, 0);
+  in_viscous_stage_ = false;
+  if (force->newton_pair) comm->reverse_comm(this);
+  std::swap(sph_force_, stage_force_);
+  std::swap(energy_rate_, stage_energy_rate_);
 }
 
 /* ----------------------------------------------------------------------
@@ -976,6 +1034,11 @@ void FixSPHGodunov::grow_work_arrays()
        "sphgodunov:density_gradient");
   grow(pressure_gradient_requested_, pressure_gradient_, nmax_pressure_gradient_, 3,
        "sphgodunov:pressure_gradient");
+  if (viscous_substeps_ && nmax > nmax_stage_) {
+    nmax_stage_ = nmax;
+    memory->grow(stage_force_, nmax_stage_, 3, "sphgodunov:stage_force");
+    memory->grow(stage_energy_rate_, nmax_stage_, "sphgodunov:stage_energy_rate");
+  }
   if (pressure_source_ && nmax > nmax_hydro_) {
     nmax_hydro_ = nmax;
     memory->grow(pressure_, nmax_hydro_, "sphgodunov:pressure");
@@ -1073,10 +1136,18 @@ int FixSPHGodunov::pack_forward_comm(int n, int *list, double *buf, int, int *)
       buf[m++] = h[list[k]];
       if (pressure_source_) buf[m++] = u[list[k]];
     }
+  } else if (comm_stage_ == CommStage::Velocity) {
+    double **v = atom->v;
+    for (int k = 0; k < n; ++k)
+      for (int a = 0; a < 3; ++a) buf[m++] = v[list[k]][a];
+  } else if (comm_stage_ == CommStage::VelocityGradient) {
+    for (int k = 0; k < n; ++k)
+      for (int c = 0; c < GRADIENT_COMPONENTS; ++c) buf[m++] = velocity_gradient_[list[k]][c];
   } else {
+    const bool velocity = velocity_gradient_in_force_pass();
     for (int k = 0; k < n; ++k) {
       const int i = list[k];
-      if (gradient_requested_)
+      if (velocity)
         for (int c = 0; c < GRADIENT_COMPONENTS; ++c) buf[m++] = velocity_gradient_[i][c];
       if (density_gradient_requested_)
         for (int c = 0; c < 3; ++c) buf[m++] = density_gradient_[i][c];
@@ -1100,9 +1171,17 @@ void FixSPHGodunov::unpack_forward_comm(int n, int first, double *buf)
       h[i] = buf[m++];
       if (pressure_source_) u[i] = buf[m++];
     }
+  } else if (comm_stage_ == CommStage::Velocity) {
+    double **v = atom->v;
+    for (int i = first; i < last; ++i)
+      for (int a = 0; a < 3; ++a) v[i][a] = buf[m++];
+  } else if (comm_stage_ == CommStage::VelocityGradient) {
+    for (int i = first; i < last; ++i)
+      for (int c = 0; c < GRADIENT_COMPONENTS; ++c) velocity_gradient_[i][c] = buf[m++];
   } else {
+    const bool velocity = velocity_gradient_in_force_pass();
     for (int i = first; i < last; ++i) {
-      if (gradient_requested_)
+      if (velocity)
         for (int c = 0; c < GRADIENT_COMPONENTS; ++c) velocity_gradient_[i][c] = buf[m++];
       if (density_gradient_requested_)
         for (int c = 0; c < 3; ++c) density_gradient_[i][c] = buf[m++];
@@ -1137,6 +1216,7 @@ void FixSPHGodunov::unpack_reverse_comm(int n, int *list, double *buf)
 double FixSPHGodunov::memory_usage()
 {
   return (4.0 * nmax_ + (double) GRADIENT_COMPONENTS * nmax_velocity_gradient_ +
-          3.0 * (nmax_density_gradient_ + nmax_pressure_gradient_) + 2.0 * nmax_hydro_) *
+          3.0 * (nmax_density_gradient_ + nmax_pressure_gradient_) + 2.0 * nmax_hydro_ +
+          4.0 * nmax_stage_) *
       sizeof(double);
 }

@@ -56,6 +56,9 @@ class FixSPHGodunov : public Fix {
     /// stops with an error if the pair style will skip pairs it must see (asked after the
     /// pair styles' init, so that a hybrid has handed out its type pairs)
     virtual void check_type_pairs() const {}
+    /// true for a viscous style: its forces depend on v at fixed x and rho, so an integrator
+    /// may evaluate them in stages of its own (fix sph/godunov/integrate rkl2)
+    virtual bool viscous() const { return false; }
 
    protected:
     ~Client() = default;
@@ -94,6 +97,9 @@ class FixSPHGodunov : public Fix {
     virtual double last_step() const = 0;
     /// the step it takes next, given the global stability scales
     virtual double planned_step(const StabilityScales &) const = 0;
+    /// true when it advances the viscous terms in stages of its own (super-time-stepping):
+    /// the viscous styles then leave the force evaluation of the step to those stages
+    virtual bool substeps_viscosity() const = 0;
 
    protected:
     ~StepPlanner() = default;
@@ -180,8 +186,19 @@ class FixSPHGodunov : public Fix {
   double centring_timestep() const;
   void set_centring_timestep(double dt) { centring_dt_ = dt; }
 
+  // ---- viscous stages (an integrator that substeps the viscosity, StepPlanner) -------
+  /// true in the step's force evaluation when the viscous styles' forces come from the
+  /// integrator's stages instead: they then only report their timescale
+  bool defers_viscous_forces() const { return viscous_substeps_ && !in_viscous_stage_; }
+  /// the viscous styles' forces and de/dt at the current v, x, rho and h held fixed: forward
+  /// v, the velocity gradient when asked for (forwarded), the viscous pair styles, reverse
+  /// comm; the results (owned atoms) in viscous_stage_force() and viscous_stage_energy_rate()
+  void evaluate_viscous_rates();
+  double **viscous_stage_force() const { return stage_force_; }
+  const double *viscous_stage_energy_rate() const { return stage_energy_rate_; }
+
  private:
-  enum class CommStage { DensityAndSmoothing, Gradients };
+  enum class CommStage { DensityAndSmoothing, Gradients, Velocity, VelocityGradient };
 
   SPHGodunov::KernelKind kernel_;
   double cutoff_;          // neighbour radius all kernel supports must fit into
@@ -205,6 +222,14 @@ class FixSPHGodunov : public Fix {
   bool gradient_requested_, density_gradient_requested_, pressure_gradient_requested_;
   bool time_centring_requested_;
   GradientForm gradient_form_;
+  bool requester_viscous_;     // collect_requests: the client asking is viscous
+  bool hydro_velocity_gradient_;    // a style other than the viscous ones reads G
+  bool viscous_substeps_;      // the integrator substeps the viscous styles
+  bool in_viscous_stage_;      // inside evaluate_viscous_rates
+  std::vector<class Pair *> viscous_styles_;    // the viscous pair styles in force
+  double **stage_force_;       // forces and de/dt of the viscous stages (owned + ghost)
+  double *stage_energy_rate_;
+  int nmax_stage_;
   PressureSource *pressure_source_;
   StepPlanner *planner_;
   std::vector<StepLimiter *> limiters_;
@@ -255,6 +280,7 @@ class FixSPHGodunov : public Fix {
   template <class Kernel, bool VELOCITY, bool DENSITY, bool PRESSURE>
   void compute_gradients(const Kernel &);
   int gradient_comm_size() const;
+  bool velocity_gradient_in_force_pass() const;
 };
 
 }    // namespace LAMMPS_NS

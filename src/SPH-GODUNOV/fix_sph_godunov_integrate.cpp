@@ -3,6 +3,8 @@
 
 #include "fix_sph_godunov_integrate.h"
 
+#include "sph_rkl2.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -33,8 +35,8 @@ static constexpr double VISCOUS_STABLE = 3.0;
 FixSPHGodunovIntegrate::FixSPHGodunovIntegrate(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), hub_(nullptr), cvisc_(0.125), ccfl_(0.3), dtmax_(NO_LIMIT), adapt_(true), until_(NO_LIMIT),
     dt_viscous_(NO_LIMIT), dt_signal_(NO_LIMIT), dt_effects_(NO_LIMIT), verlet_external_(true),
-    last_dt_(0.0), run_start_wall_(0.0),
-    run_start_time_(0.0)
+    last_dt_(0.0), run_start_wall_(0.0), run_start_time_(0.0), rkl2_stages_max_(0),
+    last_stages_(0)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -54,6 +56,11 @@ FixSPHGodunovIntegrate::FixSPHGodunovIntegrate(LAMMPS *lmp, int narg, char **arg
       (key == "cvisc" ? cvisc_ : key == "ccfl" ? ccfl_ : dtmax_) = number;
     } else if (key == "until") {
       until_ = utils::numeric(FLERR, value, false, lmp);
+    } else if (key == "rkl2") {
+      rkl2_stages_max_ = utils::inumeric(FLERR, value, false, lmp);
+      if (rkl2_stages_max_ == 1 || rkl2_stages_max_ < 0)
+        error->all(FLERR, "Fix sph/godunov/integrate rkl2 takes the most stages per step, 2 or "
+                   "more (0: the explicit step), not {}", value);
     } else if (key == "adapt") {
       adapt_ = utils::logical(FLERR, value, false, lmp);
     } else if (key == "external") {
@@ -69,7 +76,7 @@ FixSPHGodunovIntegrate::FixSPHGodunovIntegrate(LAMMPS *lmp, int narg, char **arg
   time_integrate = 1;
   restart_global = 1;
   vector_flag = 1;
-  size_vector = 6;
+  size_vector = 7;
   global_freq = 1;
   extvector = 0;
 }
@@ -132,6 +139,12 @@ void FixSPHGodunovIntegrate::initial_integrate(int)
   const bool evolve_u = hub_->evolves_internal_energy();
   const double other_kick = verlet_external_ ? 0.5 : 1.0;
 
+  last_stages_ = 0;
+  if (rkl2_stages_max_ > 0 && std::isfinite(dt_viscous_)) {
+    last_stages_ = SPHGodunov::rkl2_stages_for(dt / dt_viscous_);
+    advance_viscous_stages(dt, last_stages_);
+  }
+
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double inv_mass = 1.0 / hub_->particle_mass(i);
@@ -148,6 +161,79 @@ void FixSPHGodunovIntegrate::initial_integrate(int)
   }
   last_dt_ = dt;
   hub_->set_centring_timestep(dt);
+}
+
+/* ----------------------------------------------------------------------
+   rkl2: the viscous forces advance v and e = u + v^2/2 by dt in s stages
+   at the step's x, rho and h (Meyer, Balsara & Aslam 2014, sph_rkl2.h):
+     Y_1 = Y_0 + mu~_1 dt L(Y_0)
+     Y_j = mu_j Y_j-1 + nu_j Y_j-2 + (1 - mu_j - nu_j) Y_0 + mu~_j dt L(Y_j-1)
+           + gamma~_j dt L(Y_0),   L = (f_visc/m, de/dt) of the hub's stage evaluation.
+   Each stage is an affine combination of states and pair-antisymmetric rates, so
+   sum m v and sum m e are kept to round-off. e is carried as e - e^n and u
+   recovered as u^n + (e - e^n) - (v - v^n) . (v + v^n)/2, with no cancellation
+   of a kinetic energy much larger than u (docs/theory.md section 6).
+------------------------------------------------------------------------- */
+
+void FixSPHGodunovIntegrate::advance_viscous_stages(double dt, int stages)
+{
+  double **v = atom->v;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  stage_before_.resize(4 * static_cast<size_t>(nlocal));
+  stage_start_.resize(4 * static_cast<size_t>(nlocal));
+  start_rate_.resize(4 * static_cast<size_t>(nlocal));
+  stage_energy_.resize(nlocal);
+
+  hub_->evaluate_viscous_rates();
+  double **fv = hub_->viscous_stage_force();
+  const double *dedt = hub_->viscous_stage_energy_rate();
+  const double first = SPHGodunov::rkl2_stage(stages, 1).mu_tilde * dt;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double inv_mass = 1.0 / hub_->particle_mass(i);
+    for (int a = 0; a < 3; a++) {
+      stage_start_[4 * i + a] = stage_before_[4 * i + a] = v[i][a];
+      start_rate_[4 * i + a] = fv[i][a] * inv_mass;
+      v[i][a] += first * start_rate_[4 * i + a];
+    }
+    stage_start_[4 * i + 3] = stage_before_[4 * i + 3] = 0.0;
+    start_rate_[4 * i + 3] = dedt[i];
+    stage_energy_[i] = first * dedt[i];
+  }
+
+  for (int j = 2; j <= stages; j++) {
+    hub_->evaluate_viscous_rates();
+    const SPHGodunov::RKL2Stage c = SPHGodunov::rkl2_stage(stages, j);
+    const double start_share = 1.0 - c.mu - c.nu;
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      const double inv_mass = 1.0 / hub_->particle_mass(i);
+      double *before = &stage_before_[4 * i];
+      const double *start = &stage_start_[4 * i];
+      const double *rate0 = &start_rate_[4 * i];
+      for (int a = 0; a < 4; a++) {
+        double &current = a < 3 ? v[i][a] : stage_energy_[i];
+        const double rate = a < 3 ? fv[i][a] * inv_mass : dedt[i];
+        const double next = c.mu * current + c.nu * before[a] + start_share * start[a] +
+            dt * (c.mu_tilde * rate + c.gamma_tilde * rate0[a]);
+        before[a] = current;
+        current = next;
+      }
+    }
+  }
+
+  if (!hub_->evolves_internal_energy()) return;
+  double *u = hub_->internal_energy();
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double kinetic_change = 0.0;
+    for (int a = 0; a < 3; a++) {
+      const double v0 = stage_start_[4 * i + a];
+      kinetic_change += 0.5 * (v[i][a] - v0) * (v[i][a] + v0);
+    }
+    u[i] += stage_energy_[i] - kinetic_change;
+  }
 }
 
 /// external verlet: the second half kick of the other forces, from x^n+1
@@ -196,16 +282,20 @@ void FixSPHGodunovIntegrate::post_run()
 
 /* ----------------------------------------------------------------------
    dt = min(cvisc min h^2/nu, ccfl min h/v_sig, the limits of the fixes that
-   limit the step, dtmax) (update->dt without
-   adapt or without any limit), shortened to land on the until time
+   limit the step, dtmax) (update->dt without adapt or without any limit),
+   shortened to land on the until time; with rkl2 N the viscous limit is that
+   of N stages, cvisc min h^2/nu (N^2 + N - 2)/4
 ------------------------------------------------------------------------- */
 
 double FixSPHGodunovIntegrate::planned_step(const FixSPHGodunov::StabilityScales &scales) const
 {
   double dt = update->dt;
   if (adapt_) {
-    const double limit = std::min({cvisc_ * scales.viscous, ccfl_ * scales.signal, scales.effects,
-                                   dtmax_});
+    // rkl2: the viscous limit is that of the most stages allowed
+    const double viscous = rkl2_stages_max_ > 0
+        ? cvisc_ * scales.viscous * SPHGodunov::rkl2_step_ratio(rkl2_stages_max_)
+        : cvisc_ * scales.viscous;
+    const double limit = std::min({viscous, ccfl_ * scales.signal, scales.effects, dtmax_});
     if (std::isfinite(limit)) dt = limit;
   }
   if (std::isfinite(until_)) {
@@ -259,11 +349,13 @@ void FixSPHGodunovIntegrate::set_timestep()
    is 0), [4] wall seconds since the run began, [5] wall seconds still to go
    to the until time at the pace so far (0 without until or before a step),
    [6] the limit of the fixes that limit the step (central gravity), 0 without
-   any; the wall times are rank 0's on every rank
+   any, [7] the viscous stages of the last step (rkl2; 0 without); the wall
+   times are rank 0's on every rank
 ------------------------------------------------------------------------- */
 
 double FixSPHGodunovIntegrate::compute_vector(int n)
 {
+  if (n == 6) return last_stages_;
   if (n == 5) return std::isfinite(dt_effects_) ? dt_effects_ : 0.0;
   if (n >= 3) {
     double wall = platform::walltime() - run_start_wall_;

@@ -5,6 +5,8 @@
    that limit it. The work of the SPH pair forces is exchanged with u, that
    of every other force (fixes, other pair styles) goes to the kinetic
    energy alone; those other forces kick by velocity Verlet (second order).
+   With rkl2 the viscous forces advance v and u first, in RKL2 stages at the
+   step's positions (super-time-stepping), and the rest of the step follows.
    Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
@@ -18,6 +20,8 @@ FixStyle(sph/godunov/integrate,FixSPHGodunovIntegrate);
 #define LMP_FIX_SPH_GODUNOV_INTEGRATE_H
 
 #include "fix_sph_godunov.h"
+
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -37,6 +41,7 @@ class FixSPHGodunovIntegrate : public Fix, public FixSPHGodunov::StepPlanner {
 
   double last_step() const override { return last_dt_; }
   double planned_step(const FixSPHGodunov::StabilityScales &) const override;
+  bool substeps_viscosity() const override { return rkl2_stages_max_ > 0; }
 
  private:
   class FixSPHGodunov *hub_;
@@ -47,8 +52,14 @@ class FixSPHGodunovIntegrate : public Fix, public FixSPHGodunov::StepPlanner {
   bool verlet_external_;     // external verlet: the other forces kick half at each end
   double last_dt_;                   // length of the last step taken, 0 before the first
   double run_start_wall_, run_start_time_;    // wall clock and simulated time at setup
+  int rkl2_stages_max_;              // rkl2 N: the most viscous stages per step, 0 explicit
+  int last_stages_;                  // viscous stages of the last step
+  // rkl2: v and e - e^n of the stage before the last (j - 2), of the step's start, and the
+  // viscous rates at the start (4 per owned atom), e - e^n of the current stage (1 per atom)
+  std::vector<double> stage_before_, stage_start_, start_rate_, stage_energy_;
 
   void set_timestep();
+  void advance_viscous_stages(double dt, int stages);
   double current_time() const;
 };
 

@@ -103,11 +103,32 @@ void PairSPHViscousBase::grow_viscosity_arrays()
 
 void PairSPHViscousBase::update_viscosities()
 {
+  update_kinematic_viscosities();
+  if (dynamic_ == DynamicViscosity::Smoothed) {
+    SPHGodunov::with_kernel(hub_->kernel(), domain->dimension,
+                            [&](auto kernel) { smooth_dynamic_viscosity(kernel); });
+    comm_stage_ = CommStage::DynamicViscosity;
+    comm->forward_comm(this, 1);
+  } else {
+    const double *rho = hub_->density();
+    const int nall = atom->nlocal + atom->nghost;
+    for (int i = 0; i < nall; i++) eta_[i] = rho[i] * nu_[i];
+  }
+  report_viscous_timescale();
+}
+
+bool PairSPHViscousBase::forces_left_to_stages()
+{
+  if (!hub_->defers_viscous_forces()) return false;
+  update_kinematic_viscosities();
+  report_viscous_timescale();
+  return true;
+}
+
+void PairSPHViscousBase::update_kinematic_viscosities()
+{
   grow_viscosity_arrays();
   const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  const int *type = atom->type;
-
   if (nu_variable_index_ >= 0) {
     input->variable->compute_atom(nu_variable_index_, 0, nu_, 1, 0);
     for (int i = 0; i < nlocal; i++)
@@ -117,22 +138,17 @@ void PairSPHViscousBase::update_viscosities()
     comm_stage_ = CommStage::KinematicViscosity;
     comm->forward_comm(this, 1);
   } else {
+    const int nall = nlocal + atom->nghost;
+    const int *type = atom->type;
     for (int i = 0; i < nall; i++) nu_[i] = type_parameter_[type[i]];
   }
+}
 
-  if (dynamic_ == DynamicViscosity::Smoothed) {
-    SPHGodunov::with_kernel(hub_->kernel(), domain->dimension,
-                            [&](auto kernel) { smooth_dynamic_viscosity(kernel); });
-    comm_stage_ = CommStage::DynamicViscosity;
-    comm->forward_comm(this, 1);
-  } else {
-    const double *rho = hub_->density();
-    for (int i = 0; i < nall; i++) eta_[i] = rho[i] * nu_[i];
-  }
-
+void PairSPHViscousBase::report_viscous_timescale()
+{
   double scale = std::numeric_limits<double>::infinity();
   const double *h = hub_->smoothing_length();
-  for (int i = 0; i < nlocal; i++)
+  for (int i = 0; i < atom->nlocal; i++)
     if (nu_[i] > 0.0) scale = std::min(scale, h[i] * h[i] / nu_[i]);
   hub_->report_viscous_timescale(scale);
 }

@@ -27,6 +27,7 @@ class PairSPHViscousBase : public PairSPHBase {
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
+  bool viscous() const override { return true; }
 
  protected:
   /// local: eta = rho nu; smoothed: eq. (34); harmonic: eta = rho nu, and each pair takes
@@ -42,6 +43,9 @@ class PairSPHViscousBase : public PairSPHBase {
   bool parse_viscosity_keyword(const std::string &key, const std::string &value);
   /// nu and eta of every owned and ghost atom; reports min h^2/nu to the hub
   void update_viscosities();
+  /// true when the integrator's stages compute the viscous forces (rkl2): nu is then
+  /// updated and min h^2/nu reported, and the step's force evaluation does nothing more
+  bool forces_left_to_stages();
   void write_viscosity_settings(FILE *);
   void read_viscosity_settings(FILE *);
 
@@ -68,6 +72,8 @@ class PairSPHViscousBase : public PairSPHBase {
   void check_parameter(double value, const char *text) override;
   const char *material_column() const override { return "nu"; }
   void grow_viscosity_arrays();
+  void update_kinematic_viscosities();
+  void report_viscous_timescale();
   template <class Kernel> void smooth_dynamic_viscosity(const Kernel &);
 };
 

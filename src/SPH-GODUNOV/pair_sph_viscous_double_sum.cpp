@@ -115,6 +115,7 @@ void PairSPHViscousDoubleSum::grow_arrays()
 void PairSPHViscousDoubleSum::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  if (forces_left_to_stages()) return;
   grow_arrays();
   update_viscosities();
 

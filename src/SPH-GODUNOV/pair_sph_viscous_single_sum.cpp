@@ -39,6 +39,7 @@ void PairSPHViscousSingleSum::settings(int narg, char **arg)
 void PairSPHViscousSingleSum::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  if (forces_left_to_stages()) return;
   update_viscosities();
   SPHGodunov::with_kernel(hub_->kernel(), domain->dimension,
                           [&](auto kernel) { add_viscous_forces(kernel); });

@@ -7,6 +7,7 @@
 #include "sph_kernel.h"
 #include "sph_point_mass.h"
 #include "sph_riemann.h"
+#include "sph_rkl2.h"
 #include "sph_slope_limiter.h"
 #include "sph_viscous_stress.h"
 #include "sph_volume.h"
@@ -314,6 +315,50 @@ static void riemann_tests()
 
 // slope limiters on a pair difference D = 0.3 over a separation 0.1 (pair slope 3): every
 // result is exact in binary arithmetic up to one rounding
+/* RKL2 on dy/dt = -lambda y: the amplification of one step of tau lambda = z */
+static double rkl2_amplification(int stages, double z)
+{
+  using namespace SPHGodunov;
+  const double y0 = 1.0;
+  double previous = y0, current = y0 - rkl2_stage(stages, 1).mu_tilde * z * y0;
+  for (int j = 2; j <= stages; ++j) {
+    const RKL2Stage c = rkl2_stage(stages, j);
+    const double next = c.mu * current + c.nu * previous + (1.0 - c.mu - c.nu) * y0 -
+        c.mu_tilde * z * current - c.gamma_tilde * z * y0;
+    previous = current;
+    current = next;
+  }
+  return current;
+}
+
+static void rkl2_tests()
+{
+  using namespace SPHGodunov;
+  // stable up to tau = dt_FE (s^2 + s - 2)/4, i.e. z <= 2 (s^2 + s - 2)/4 with dt_FE = 2/lambda:
+  // the largest |R| over 20001 points of [0, z_max] is 1 + 4.5e-14 at s = 40, 1 - 3e-16 at s = 5
+  for (int s : {2, 3, 5, 10, 20, 40}) {
+    const double zmax = 2.0 * rkl2_step_ratio(s);
+    double most = 0.0;
+    for (int k = 0; k <= 20000; ++k) most = std::fmax(most, std::fabs(rkl2_amplification(s, zmax * k / 20000.0)));
+    check_below("RKL2 stable to its bound, s = " + std::to_string(s), most - 1.0, 1e-12);
+  }
+  // and not far beyond it: |R| = 10.2 at 1.05 times the bound for s = 10 (measured)
+  check(std::fabs(rkl2_amplification(10, 1.05 * 2.0 * rkl2_step_ratio(10))) > 5.0, "RKL2 unstable past its bound", 0.0, 0.0);
+  // second order: the one-step error against exp(-z) falls as z^3 (measured order 2.93-2.97)
+  for (int s : {3, 5, 10}) {
+    const double e1 = std::fabs(rkl2_amplification(s, 0.1) - std::exp(-0.1));
+    const double e2 = std::fabs(rkl2_amplification(s, 0.05) - std::exp(-0.05));
+    const double order = std::log2(e1 / e2);
+    check(order > 2.9 && order < 3.05, "RKL2 local error of third order, s = " + std::to_string(s), order, 3.0);
+  }
+  // the fewest stages for a ratio: exactly at a stage count's bound, just past it, below 1
+  for (int s : {2, 3, 7, 30}) {
+    check(rkl2_stages_for(rkl2_step_ratio(s)) == s, "RKL2 stages at the bound of " + std::to_string(s), rkl2_stages_for(rkl2_step_ratio(s)), s);
+    check(rkl2_stages_for(rkl2_step_ratio(s) * 1.001) == s + 1, "RKL2 stages past the bound of " + std::to_string(s), rkl2_stages_for(rkl2_step_ratio(s) * 1.001), s + 1);
+  }
+  check(rkl2_stages_for(0.3) == 2, "RKL2 at least 2 stages", rkl2_stages_for(0.3), 2);
+}
+
 static void limiter_tests()
 {
   const double D = 0.3, r = 0.1;
@@ -488,6 +533,7 @@ int main()
 
   riemann_tests();
   limiter_tests();
+  rkl2_tests();
 
   std::printf("%d passed, %d failed\n", passed, failed);
   return failed == 0 ? 0 : 1;

@@ -1,0 +1,124 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
+"""fix sph/godunov/integrate rkl2 N: the viscous forces advanced by RKL2 super-time-stepping
+(docs/theory.md section 6): the decay of a sine shear against the exact decay of the same
+spatial operator, conservation of momentum and total energy, rank independence."""
+
+import os
+
+import numpy as np
+import pytest
+from lammps import lammps
+
+from conftest import EXAMPLES, assert_same_columns, by_position, lattice_commands, per_atom, \
+    run_on_ranks
+from sphgodunov.couette import l2_error, profiles
+
+K = 2.0 * np.pi
+COUETTE = os.path.join(EXAMPLES, "couette", "in.couette")
+
+
+def sine_shear_decay(n, integrate_options, nu=0.1, efolds=0.3, style="double-sum"):
+    """The amplitude of v_x = 0.01 sin(2 pi y) on the periodic n x n lattice after `efolds`
+    e-folds of nu k^2 t, the steps taken and the stages of the last step."""
+    instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    try:
+        instance.commands_string(lattice_commands(n) + f"""
+            variable vx atom 0.01*sin({K}*y)
+            velocity all set v_vx 0 0 units box
+            pair_style sph/viscous/{style}
+            pair_coeff * * {nu}
+            fix integrate all sph/godunov/integrate {integrate_options} until {efolds / (nu * K * K)}
+            run 1000000
+        """)
+        y, vx = per_atom(instance, "x")[:, 1], per_atom(instance, "v")[:, 0]
+        steps = instance.get_thermo("step")
+        stages = instance.extract_fix("integrate", 0, 1, 6)
+    finally:
+        instance.close()
+    return np.sum(vx * np.sin(K * y)) / np.sum(np.sin(K * y) ** 2), steps, stages
+
+
+@pytest.mark.parametrize("style", ["double-sum", "single-sum"])
+def test_rkl2_decays_a_sine_shear_as_the_operator_does(style):
+    # The amplitude after 0.3 e-folds (n = 32) against rkl2 2 at a quarter of the explicit step
+    # (252 steps; its own time error about 6e-8 by the second order below). Measured, double
+    # sum / single sum: the explicit step at cvisc 0.125 (63 steps, first order) is off by
+    # 6.78e-4 / 7.08e-4; rkl2 4 at cvisc 0.125 (14 steps of 4 stages, 56 evaluations) by
+    # 1.03e-5 / 1.10e-5, and at cvisc 0.25 (7 steps) by 4.14e-5 / 4.42e-5: 4.0 times as much
+    # for twice the step, second order. Thresholds about 10% beyond.
+    reference, _, _ = sine_shear_decay(32, "cvisc 0.03125 rkl2 2", style=style)
+    explicit, explicit_steps, _ = sine_shear_decay(32, "cvisc 0.125", style=style)
+    fine, fine_steps, stages = sine_shear_decay(32, "cvisc 0.125 rkl2 4", style=style)
+    coarse, coarse_steps, _ = sine_shear_decay(32, "cvisc 0.25 rkl2 4", style=style)
+    assert abs(explicit / reference - 1.0) > 6.0e-4
+    assert abs(fine / reference - 1.0) < 1.25e-5
+    assert 3.7 < (coarse / reference - 1.0) / (fine / reference - 1.0) < 4.3
+    assert (explicit_steps, fine_steps, coarse_steps, stages) == (63, 14, 7, 4)
+
+
+def conservation_run(commands_after):
+    """Total momentum and energy (KE + sum m u) before and after 5 steps of a disordered
+    viscous flow on a periodic lattice, the heating of each particle and the last step's stages."""
+    mass = (1.0 / 24) ** 2
+
+    def totals(instance):
+        v, u = per_atom(instance, "v"), per_atom(instance, "d_u")
+        return mass * np.sum(0.5 * np.sum(v * v, axis=1) + u), mass * np.sum(v, axis=0), u.copy()
+
+    instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    try:
+        instance.commands_string(lattice_commands(24, margin=1.1) + """
+            displace_atoms all random 0.003 0.003 0 71 units box
+            variable vx atom 0.02*sin(2*PI*y)+normal(0,0.005,4928)
+            variable vy atom normal(0,0.005,8271)
+            velocity all set v_vx v_vy NULL units box
+        """ + commands_after + "\n run 0")
+        e0, p0, u0 = totals(instance)
+        instance.command("run 5")
+        e1, p1, u1 = totals(instance)
+        stages = instance.extract_fix("integrate", 0, 1, 6)
+    finally:
+        instance.close()
+    return (e0, p0), (e1, p1), u1 - u0, stages
+
+
+@pytest.mark.parametrize("pair", [
+    "pair_style sph/viscous/double-sum\n pair_coeff * * 0.05",
+    "pair_style sph/viscous/single-sum\n pair_coeff * * 0.05",
+    "pair_style hybrid/overlay godunov/sph order 2 sph/viscous/double-sum gradient corrected\n"
+    " pair_coeff * * godunov/sph 1.4\n pair_coeff * * sph/viscous/double-sum 0.05\n"
+    " set group all d_u 2.0"])
+def test_rkl2_keeps_momentum_and_total_energy(pair):
+    # 20 steps of 6 stages: measured |dE|/E 2e-16 to 7e-16 and |dp| below 3e-18 (the momentum
+    # is about 1e-3); the viscous heating is positive on every particle. With GSPH the step is
+    # the CFL one and the stages follow from it (measured 2 per step).
+    (e0, p0), (e1, p1), heating, stages = conservation_run(
+        pair + "\n fix integrate all sph/godunov/integrate cvisc 0.5 rkl2 6")
+    assert abs(e1 - e0) / e0 < 5e-15
+    assert np.abs(p1 - p0).max() < 1e-16
+    if "godunov" not in pair:
+        assert np.sum(heating) > 0.0 and stages == 6
+    else:
+        assert stages >= 2
+
+
+@pytest.mark.mpi
+@pytest.mark.parametrize("nprocs", [2, 3])
+@pytest.mark.parametrize("hydro", ["no", "yes"])
+def test_rkl2_is_independent_of_the_number_of_ranks(tmp_path, nprocs, hydro):
+    """The Couette example with rkl2 8 at cvisc 0.5 on 1 and on 2 or 3 ranks, viscosity only and
+    with second-order GSPH, to 0.05 t_nu."""
+    run_on_ranks(lambda ranks: ["-in", COUETTE, "-log", "none", "-nocite", "-var", "n", "32",
+                                "-var", "nu", "0.1", "-var", "hydro", hydro, "-var", "rkl2", "8",
+                                "-var", "cvisc", "0.5", "-var", "tend", "0.05", "-var", "tout",
+                                "0.05", "-var", "out", str(tmp_path / f"np{ranks}")],
+                 nprocs, cwd=os.path.dirname(COUETTE))
+    serial = by_position(profiles(str(tmp_path / "np1"))[0.05], 1.0 / 32)
+    parallel = by_position(profiles(str(tmp_path / f"np{nprocs}"))[0.05], 1.0 / 32)
+    # measured largest difference below 1e-15 in x, v, rho, h on 2 and 3 ranks
+    assert_same_columns(serial, parallel, ("x", "y", "vx", "vy", "d_rho", "d_h"), 2e-14)
+    # and the start-up profile is near eq. (26): measured rms 3.68e-3 of v0 in 6 steps of 8
+    # stages (the explicit step: 2.67e-3 in 369 steps; the blocks keep their velocity through
+    # the stages of a step, docs/theory.md section 6)
+    if hydro == "no":
+        assert l2_error(serial, 0.05, 0.1) < 4.0e-3
