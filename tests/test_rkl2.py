@@ -117,8 +117,9 @@ def test_rkl2_is_independent_of_the_number_of_ranks(tmp_path, nprocs, hydro):
     parallel = by_position(profiles(str(tmp_path / f"np{nprocs}"))[0.05], 1.0 / 32)
     # measured largest difference below 1e-15 in x, v, rho, h on 2 and 3 ranks
     assert_same_columns(serial, parallel, ("x", "y", "vx", "vy", "d_rho", "d_h"), 2e-14)
-    # and the start-up profile is near eq. (26): measured rms 3.68e-3 of v0 in 6 steps of 8
-    # stages (the explicit step: 2.67e-3 in 369 steps; the blocks keep their velocity through
-    # the stages of a step, docs/theory.md section 6)
-    if hydro == "no":
-        assert l2_error(serial, 0.05, 0.1) < 4.0e-3
+    # and the start-up profile is near eq. (26): measured rms 3.52e-3 of v0 in 6 steps of 8
+    # stages (the explicit step: 2.67e-3 in 369 steps), 2.03e-3 with GSPH in 98 CFL steps
+    # (explicit 2.32e-3); 3.68e-3 viscosity only when the blocks kept their velocity at the
+    # step's start through the stages instead of taking it at mid-step (docs/theory.md
+    # section 6)
+    assert l2_error(serial, 0.05, 0.1) < (3.8e-3 if hydro == "no" else 2.2e-3)

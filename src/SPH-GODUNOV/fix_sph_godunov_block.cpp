@@ -127,6 +127,15 @@ void FixSPHGodunovBlock::post_integrate()
   prescribe_velocity();
 }
 
+/// variables that read `time` see the current time plus offset
+void FixSPHGodunovBlock::prescribe_velocity_at(double offset)
+{
+  const double now = update->atime;
+  update->atime = now + offset;
+  prescribe_velocity();
+  update->atime = now;
+}
+
 void FixSPHGodunovBlock::prescribe_velocity()
 {
   const int nlocal = atom->nlocal;

@@ -29,6 +29,9 @@ class FixSPHGodunovBlock : public Fix {
   void initial_integrate(int) override;
   void post_integrate() override;
   void *extract(const char *, int &) override;
+  /// the prescribed velocity at the current time plus offset (the stages of rkl2 take the
+  /// blocks at the middle of the step)
+  void prescribe_velocity_at(double offset);
 
  private:
   enum class Source { Constant, EqualVariable, AtomVariable };

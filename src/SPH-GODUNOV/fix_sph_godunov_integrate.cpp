@@ -3,6 +3,7 @@
 
 #include "fix_sph_godunov_integrate.h"
 
+#include "fix_sph_godunov_block.h"
 #include "sph_rkl2.h"
 
 #include "atom.h"
@@ -91,10 +92,13 @@ int FixSPHGodunovIntegrate::setmask()
 void FixSPHGodunovIntegrate::init()
 {
   hub_ = FixSPHGodunov::find(lmp, "Fix sph/godunov/integrate");
+  blocks_.clear();
   int overlap = 0;
-  for (auto other : modify->get_fix_by_style("^sph/godunov/block$"))
+  for (auto other : modify->get_fix_by_style("^sph/godunov/block$")) {
+    if (rkl2_stages_max_ > 0) blocks_.push_back(dynamic_cast<FixSPHGodunovBlock *>(other));
     for (int i = 0; i < atom->nlocal; i++)
       if ((atom->mask[i] & groupbit) && (atom->mask[i] & other->groupbit)) overlap = 1;
+  }
   int any = 0;
   MPI_Allreduce(&overlap, &any, 1, MPI_INT, MPI_MAX, world);
   if (any)
@@ -184,6 +188,15 @@ void FixSPHGodunovIntegrate::advance_viscous_stages(double dt, int stages)
   stage_start_.resize(4 * static_cast<size_t>(nlocal));
   start_rate_.resize(4 * static_cast<size_t>(nlocal));
   stage_energy_.resize(nlocal);
+  // the blocks at the middle of the step (a boundary held at its start would make the
+  // stages first order in dt), their velocity at the start restored after the stages
+  if (!blocks_.empty()) {
+    block_velocity_.resize(3 * static_cast<size_t>(nlocal));
+    for (int i = 0; i < nlocal; i++)
+      for (int a = 0; a < 3; a++) block_velocity_[3 * i + a] = v[i][a];
+    // in initial_integrate `time` is already the end of the step
+    for (FixSPHGodunovBlock *block : blocks_) block->prescribe_velocity_at(-0.5 * dt);
+  }
 
   hub_->evaluate_viscous_rates();
   double **fv = hub_->viscous_stage_force();
@@ -222,6 +235,11 @@ void FixSPHGodunovIntegrate::advance_viscous_stages(double dt, int stages)
       }
     }
   }
+
+  if (!blocks_.empty())
+    for (int i = 0; i < nlocal; i++)
+      if (!(mask[i] & groupbit))
+        for (int a = 0; a < 3; a++) v[i][a] = block_velocity_[3 * i + a];
 
   if (!hub_->evolves_internal_energy()) return;
   double *u = hub_->internal_energy();

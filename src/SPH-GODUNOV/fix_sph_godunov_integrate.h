@@ -57,6 +57,8 @@ class FixSPHGodunovIntegrate : public Fix, public FixSPHGodunov::StepPlanner {
   // rkl2: v and e - e^n of the stage before the last (j - 2), of the step's start, and the
   // viscous rates at the start (4 per owned atom), e - e^n of the current stage (1 per atom)
   std::vector<double> stage_before_, stage_start_, start_rate_, stage_energy_;
+  std::vector<class FixSPHGodunovBlock *> blocks_;    // rkl2: blocks taken at mid-step
+  std::vector<double> block_velocity_;    // rkl2: the blocks' v at the step's start
 
   void set_timestep();
   void advance_viscous_stages(double dt, int stages);
