@@ -15,21 +15,15 @@ usage: python benchmarks/study_couette.py [--repeat 3] [--quick] [--out DIR]
 import argparse
 import json
 import os
-import re
-import statistics
-import subprocess
 import sys
 import tempfile
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.dirname(HERE)
-sys.path.insert(0, os.path.join(REPO, "python"))
-from sphgodunov.couette import l2_error, profiles  # noqa: E402
+from pareto import REPO, lmp, loop_totals, pareto_plot, ratio_table, timed
+from sphgodunov.couette import l2_error, profiles
 
 COUETTE = os.path.join(REPO, "examples", "couette")
-LOOP = re.compile(r"Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 T_OUT, NU = 0.05, 0.1
 
 # name, input file, extra -var pairs, resolutions (fluid particles across the gap)
@@ -46,25 +40,24 @@ SETTINGS = [
     ("LAMMPS sph/taitwater/morris", "in.couette.lammps-sph", {}, [25, 50, 100, 200]),
 ]
 REFERENCE = {"rkl2": 2, "cvisc": 0.03125, "dtmax": 0}
-LONG_RUN = 20.0    # seconds: runs longer than this are timed once (their noise is small)
 
 
 def run(input_file, n, variables):
     """Loop seconds, atoms, steps and the fluid profile at T_OUT of one run."""
-    lmp = os.path.join(os.path.dirname(sys.executable), "lmp")
     with tempfile.TemporaryDirectory() as out:
-        cmd = [lmp, "-in", input_file, "-log", "none", "-nocite", "-var", "n", str(n),
-               "-var", "nu", str(NU), "-var", "tout", str(T_OUT), "-var", "out", out]
+        arguments = ["-in", input_file, "-log", "none", "-nocite", "-var", "n", str(n),
+                     "-var", "nu", str(NU), "-var", "tout", str(T_OUT), "-var", "out", out]
         if input_file == "in.couette":
-            cmd += ["-var", "tend", str(T_OUT)]
+            arguments += ["-var", "tend", str(T_OUT)]
         for key, value in variables.items():
-            cmd += ["-var", key, str(value)]
-        text = subprocess.run(cmd, capture_output=True, text=True, check=True,
-                              cwd=COUETTE).stdout
+            arguments += ["-var", key, str(value)]
+        seconds, atoms, steps = loop_totals(lmp(arguments, COUETTE))
         profile = profiles(out)[T_OUT]
-    loops = LOOP.findall(text)
-    seconds = sum(float(loop[0]) for loop in loops)
-    return seconds, int(loops[-1][3]), sum(int(loop[2]) for loop in loops), profile
+    return seconds, atoms, steps, profile
+
+
+def split_time(result):
+    return result[0], result[1:]
 
 
 def by_id(profile):
@@ -80,14 +73,10 @@ def study(repeat, quick, dt_check):
             if level >= len(sizes) or (quick and level > 2):
                 continue
             n = sizes[level]
-            times = []
-            while len(times) < repeat:
-                seconds, atoms, steps, profile = run(input_file, n, variables)
-                times.append(seconds)
-                if seconds > LONG_RUN:
-                    break
+            seconds, (atoms, steps, profile) = timed(
+                lambda: split_time(run(input_file, n, variables)), repeat)
             row = {"setting": name, "n": n, "atoms": atoms, "steps": steps,
-                   "seconds": statistics.median(times), "error": l2_error(profile, T_OUT, NU)}
+                   "seconds": seconds, "error": l2_error(profile, T_OUT, NU)}
             if input_file == "in.couette" and n <= dt_check:
                 reference = run(input_file, n, {**variables, **REFERENCE})[3]
                 row["time_error"] = float(np.sqrt(np.mean((by_id(profile) - by_id(reference))
@@ -97,15 +86,6 @@ def study(repeat, quick, dt_check):
     return rows
 
 
-def interpolate_loglog(x, xs, ys):
-    """y at x on the log-log polyline through (xs, ys), or None outside it."""
-    order = np.argsort(xs)
-    xs, ys = np.log(np.asarray(xs)[order]), np.log(np.asarray(ys)[order])
-    if not xs[0] <= np.log(x) <= xs[-1]:
-        return None
-    return float(np.exp(np.interp(np.log(x), xs, ys)))
-
-
 def table(rows):
     lines = ["| setting | n | atoms | steps | loop s | rms error / v0 | time-step error |",
              "|---|---|---|---|---|---|---|"]
@@ -113,39 +93,7 @@ def table(rows):
         dt_err = f"{r['time_error']:.1e}" if "time_error" in r else ""
         lines.append(f"| {r['setting']} | {r['n']} | {r['atoms']} | {r['steps']} | "
                      f"{r['seconds']:.3g} | {r['error']:.2e} | {dt_err} |")
-    lammps = [r for r in rows if r["setting"].startswith("LAMMPS")]
-    lt, le = [r["seconds"] for r in lammps], [r["error"] for r in lammps]
-    lines += ["", "| setting | n | error ratio at equal time (LAMMPS / ours) | "
-              "time ratio at equal error (LAMMPS / ours) |", "|---|---|---|---|"]
-    for r in rows:
-        if r["setting"].startswith("LAMMPS"):
-            continue
-        at_time = interpolate_loglog(r["seconds"], lt, le)
-        # LAMMPS's error falls with time: interpolate its time as a function of its error
-        at_error = interpolate_loglog(r["error"], le, lt)
-        accuracy = f"{at_time / r['error']:.1f}" if at_time else "outside"
-        speed = f"{at_error / r['seconds']:.0f}" if at_error else "outside"
-        lines.append(f"| {r['setting']} | {r['n']} | {accuracy} | {speed} |")
-    return "\n".join(lines)
-
-
-def plot(rows, png):
-    from sphgodunov.plots import plt, save
-    fig, ax = plt.subplots(figsize=(6.4, 4.6))
-    for name, *_ in SETTINGS:
-        mine = sorted((r for r in rows if r["setting"] == name), key=lambda r: r["seconds"])
-        if not mine:
-            continue
-        style = "s--" if name.startswith("LAMMPS") else "o-"
-        ax.loglog([r["seconds"] for r in mine], [r["error"] for r in mine], style, label=name)
-        for r in mine:
-            ax.annotate(str(r["n"]), (r["seconds"], r["error"]), fontsize=6,
-                        textcoords="offset points", xytext=(3, 3))
-    ax.set_xlabel("wall time of the run loop, one core (s)")
-    ax.set_ylabel("rms error of v_x against eq. (26), in v0")
-    ax.set_title("start-up Couette, nu = 0.1, t = 0.05 t_nu (labels: n)")
-    ax.grid(True, which="both", alpha=0.3)
-    save(fig, png, legend_axis=ax)
+    return "\n".join(lines) + "\n\n" + ratio_table(rows, "LAMMPS sph/taitwater/morris")
 
 
 def main():
@@ -163,7 +111,9 @@ def main():
     else:
         rows = study(args.repeat, args.quick, args.dt_check)
     print(table(rows))
-    plot(rows, os.path.join(args.out, "couette_pareto.png"))
+    pareto_plot(rows, [s[0] for s in SETTINGS], os.path.join(args.out, "couette_pareto.png"),
+                "rms error of v_x against eq. (26), in v0",
+                "start-up Couette, nu = 0.1, t = 0.05 t_nu (labels: n)")
 
 
 if __name__ == "__main__":

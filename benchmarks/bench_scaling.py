@@ -1,0 +1,100 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
+"""Benchmark (not a test): how a run divides among MPI ranks. A periodic 2D lattice of
+n x n particles (a shear flow, rho = 1) with GSPH order 2 and the double sum (hybrid/overlay),
+or the viscosity alone; on 1 and 2 ranks it gives the loop time and the parallel efficiency
+T1/(P TP) (the median of --repeat runs each); on more ranks, oversubscribed on this machine
+(--count-ranks), only the counts: owned and ghost atoms per rank (LAMMPS's end-of-run
+histograms), from which the values and bytes each rank sends per step follow
+(docs/benchmarks.md, "Across ranks").
+
+usage: python benchmarks/bench_scaling.py [--n 200] [--steps 50] [--repeat 3]
+                                          [--count-ranks 4 8 16]
+"""
+
+import argparse
+import os
+import re
+import statistics
+import tempfile
+
+from pareto import lmp, loop_totals
+
+STATS = re.compile(r"^(Nlocal|Nghost|Neighs):\s+([\d.eE+-]+) ave\s+([\d.eE+-]+) max\s+([\d.eE+-]+) min",
+                   re.M)
+
+CASES = {
+    "GSPH order 2 + double sum": ("pair_style hybrid/overlay godunov/sph order 2 "
+                                  "sph/viscous/double-sum\npair_coeff * * godunov/sph 1.6666667\n"
+                                  "pair_coeff * * sph/viscous/double-sum 0.01"),
+    "double sum alone": "pair_style sph/viscous/double-sum\npair_coeff * * 0.01",
+}
+
+SCRIPT = """
+units lj
+dimension 2
+boundary p p p
+atom_style atomic
+comm_modify vel yes
+lattice sq {density} origin 0.5 0.5 0.0
+region box block 0 1 0 1 -0.5 0.5 units box
+create_box 1 box
+create_atoms 1 box
+mass 1 {mass}
+neighbor {skin} bin
+variable vx atom 0.01*sin(2*PI*y)
+velocity all set v_vx 0 0 units box
+fix sph all sph/godunov cutoff {rc} eta 1.0
+set group all d_u 0.9
+{pair}
+fix int all sph/godunov/integrate adapt no
+timestep {dt}
+thermo {steps}
+run {steps}
+"""
+
+
+def run(n, steps, pair, ranks):
+    dx = 1.0 / n
+    text = SCRIPT.format(density=n * n, mass=dx * dx, skin=0.3 * dx, rc=3.0 * 2 ** 0.5 * dx * 1.02,
+                         pair=pair, dt=0.05 * dx, steps=steps)
+    with tempfile.NamedTemporaryFile("w", suffix=".in", delete=False) as f:
+        f.write(text)
+    try:
+        out = lmp(["-in", f.name, "-log", "none", "-nocite"], os.getcwd(), ranks=ranks)
+    finally:
+        os.unlink(f.name)
+    seconds, atoms, nsteps = loop_totals(out)
+    stats = {name: (float(ave), float(high)) for name, ave, high, _ in STATS.findall(out)}
+    return seconds, atoms, nsteps, stats
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--n", type=int, default=200)
+    parser.add_argument("--steps", type=int, default=50)
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--count-ranks", type=int, nargs="*", default=[4, 8, 16])
+    args = parser.parse_args()
+    print(f"{args.n} x {args.n} periodic lattice, {args.steps} steps")
+    print(f"{'case':28} {'ranks':>5} {'loop s':>8} {'us/p/step':>9} {'efficiency':>10} "
+          f"{'owned/rank':>10} {'ghosts/rank':>11} {'ghost/owned':>11}")
+    for name, pair in CASES.items():
+        serial = None
+        for ranks in [1, 2] + args.count_ranks:
+            timed_ranks = ranks <= 2
+            runs = [run(args.n, args.steps if timed_ranks else 2, pair, ranks)
+                    for _ in range(args.repeat if timed_ranks else 1)]
+            seconds = statistics.median(r[0] for r in runs)
+            _, atoms, nsteps, stats = runs[-1]
+            owned, ghosts = stats["Nlocal"][0], stats["Nghost"][0]
+            if ranks == 1:
+                serial = seconds
+            per = f"{seconds * 1e6 * ranks / (atoms * nsteps):9.3f}" if timed_ranks else " " * 9
+            eff = f"{serial / (ranks * seconds):10.3f}" if timed_ranks else " " * 10
+            loop = f"{seconds:8.3f}" if timed_ranks else " " * 8
+            print(f"{name:28} {ranks:5d} {loop} {per} {eff} {owned:10.0f} {ghosts:11.0f} "
+                  f"{ghosts / owned:11.3f}", flush=True)
+
+
+if __name__ == "__main__":
+    main()

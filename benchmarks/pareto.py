@@ -1,0 +1,90 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
+"""What the error-against-time studies share: running lmp and timing its loop, the median of
+repeats, the side-by-side ratios against a reference curve, and the Pareto plot."""
+
+import os
+import re
+import statistics
+import subprocess
+import sys
+
+import numpy as np
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(REPO, "python"))
+LOOP = re.compile(r"Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+LONG_RUN = 20.0    # seconds: runs longer than this are timed once (their noise is small)
+
+
+def lmp(arguments, cwd, ranks=1):
+    """The output of the wheel's lmp with these arguments (under mpirun for ranks > 1)."""
+    cmd = [os.path.join(os.path.dirname(sys.executable), "lmp")] + list(arguments)
+    if ranks > 1:
+        cmd = [os.path.join(os.path.dirname(sys.executable), "mpirun"), "-np", str(ranks)] + cmd
+    return subprocess.run(cmd, capture_output=True, text=True, check=True, cwd=cwd).stdout
+
+
+def loop_totals(text):
+    """Loop seconds (all runs of the input), atoms, steps."""
+    loops = LOOP.findall(text)
+    return (sum(float(loop[0]) for loop in loops), int(loops[-1][3]),
+            sum(int(loop[2]) for loop in loops))
+
+
+def timed(run, repeat):
+    """run() -> (seconds, result); the median seconds of up to repeat calls (one call if it
+    takes longer than LONG_RUN) and the last result."""
+    times = []
+    while len(times) < repeat:
+        seconds, result = run()
+        times.append(seconds)
+        if seconds > LONG_RUN:
+            break
+    return statistics.median(times), result
+
+
+def interpolate_loglog(x, xs, ys):
+    """y at x on the log-log polyline through (xs, ys), or None outside it."""
+    order = np.argsort(xs)
+    xs, ys = np.log(np.asarray(xs)[order]), np.log(np.asarray(ys)[order])
+    if not xs[0] <= np.log(x) <= xs[-1]:
+        return None
+    return float(np.exp(np.interp(np.log(x), xs, ys)))
+
+
+def ratio_table(rows, reference):
+    """Markdown: for each row not of the reference setting, the reference's error at the row's
+    time over the row's error, and the reference's time at the row's error over the row's."""
+    ref = [r for r in rows if r["setting"] == reference]
+    rt, re_ = [r["seconds"] for r in ref], [r["error"] for r in ref]
+    lines = [f"| setting | n | error ratio at equal time ({reference} / ours) | "
+             f"time ratio at equal error |", "|---|---|---|---|"]
+    for r in rows:
+        if r["setting"] == reference:
+            continue
+        at_time = interpolate_loglog(r["seconds"], rt, re_)
+        at_error = interpolate_loglog(r["error"], re_, rt)
+        accuracy = f"{at_time / r['error']:.2g}" if at_time else "beyond"
+        speed = f"{at_error / r['seconds']:.2g}" if at_error else "beyond"
+        lines.append(f"| {r['setting']} | {r['n']} | {accuracy} | {speed} |")
+    return "\n".join(lines)
+
+
+def pareto_plot(rows, settings, png, ylabel, title, reference_prefix="LAMMPS"):
+    """Error against wall time, log-log, one curve per setting over resolution."""
+    from sphgodunov.plots import plt, save
+    fig, ax = plt.subplots(figsize=(6.4, 4.6))
+    for name in settings:
+        mine = sorted((r for r in rows if r["setting"] == name), key=lambda r: r["seconds"])
+        if not mine:
+            continue
+        style = "s--" if name.startswith(reference_prefix) else "o-"
+        ax.loglog([r["seconds"] for r in mine], [r["error"] for r in mine], style, label=name)
+        for r in mine:
+            ax.annotate(str(r["n"]), (r["seconds"], r["error"]), fontsize=6,
+                        textcoords="offset points", xytext=(3, 3))
+    ax.set_xlabel("wall time of the run loop, one core (s)")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(True, which="both", alpha=0.3)
+    save(fig, png, legend_axis=ax)

@@ -1,0 +1,89 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
+"""Study (not a test): error against wall time on the Sod shock tube (examples/sod, t = 0.15,
+L1 error of rho over |x| < 0.4 against the exact solution), our hydrodynamic settings against
+LAMMPS's sph/idealgas (examples/sod/in.sod.lammps-sph), over a factor 8 in particle spacing,
+interleaved in one invocation on one rank, each time the median of --repeat runs of the loop
+to t = 0.15 (one for runs over 20 s). Writes a Markdown table and docs/figures/sod_pareto.png.
+
+usage: python benchmarks/study_sod.py [--sizes 50 100 200 400] [--repeat 3] [--out DIR]
+"""
+
+import argparse
+import json
+import os
+import tempfile
+
+from pareto import LOOP, REPO, lmp, pareto_plot, ratio_table, timed
+from sphgodunov.couette import read_dump
+from sphgodunov.shocktube import from_lammps_sph, l1_errors
+
+SOD = os.path.join(REPO, "examples", "sod")
+# name: (input, scheme of in.sod or None, more -var settings)
+SETTINGS = {
+    "godunov/sph order 2 (exact solver)": ("in.sod", "gsph2", {}),
+    "godunov/sph order 2, kernel spline": ("in.sod", "gsph2", {"kernel": "spline"}),
+    "godunov/sph order 2, solver hllc": ("in.sod", "gsph2hllc", {}),
+    "godunov/sph order 2, limiter minmod": ("in.sod", "gsph2minmod", {}),
+    "godunov/sph order 1": ("in.sod", "gsph1", {}),
+    "sph/standard (alpha 1, beta 2)": ("in.sod", "sph", {}),
+    "LAMMPS sph/idealgas": ("in.sod.lammps-sph", None, {}),
+}
+
+
+def run(n, input_file, scheme, variables):
+    """Seconds of the loop to t = 0.15, atoms, steps and the L1 errors."""
+    with tempfile.TemporaryDirectory() as out:
+        arguments = ["-in", input_file, "-log", "none", "-nocite", "-var", "n", str(n),
+                     "-var", "out", out]
+        if scheme:
+            arguments += ["-var", "scheme", scheme]
+        for key, value in variables.items():
+            arguments += ["-var", key, str(value)]
+        text = lmp(arguments, SOD)
+        name = f"sod_{scheme}_{n}.dump" if scheme else f"sod_lammps-sph_{n}.dump"
+        dump = read_dump(os.path.join(out, name))
+    if not scheme:
+        dump = from_lammps_sph(dump)
+    # the longest loop is the run to t = 0.15 (the others are run 0)
+    seconds, _, steps, atoms = max(LOOP.findall(text), key=lambda m: int(m[2]))
+    return float(seconds), (int(atoms), int(steps), l1_errors(dump, 0.15))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sizes", type=int, nargs="+", default=[50, 100, 200, 400])
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--out", default=os.path.join(REPO, "docs", "figures"))
+    parser.add_argument("--rows", help="a JSON-lines file of rows from an earlier run")
+    parser.add_argument("--settings", nargs="+", help="run only the settings whose names "
+                        "contain one of these words")
+    args = parser.parse_args()
+    rows = []
+    if args.rows:
+        with open(args.rows) as f:
+            rows = [json.loads(line) for line in f if line.startswith("{")]
+    else:
+        for n in args.sizes:    # all settings at one resolution, then the next
+            for name, (input_file, scheme, variables) in SETTINGS.items():
+                if args.settings and not any(word in name for word in args.settings):
+                    continue
+                seconds, (atoms, steps, errors) = timed(
+                    lambda: run(n, input_file, scheme, variables), args.repeat)
+                row = {"setting": name, "n": n, "atoms": atoms, "steps": steps,
+                       "seconds": seconds, "error": errors["rho"], "error_v": errors["v"],
+                       "error_p": errors["p"]}
+                rows.append(row)
+                print(json.dumps(row), flush=True)
+    print("| setting | n | atoms | steps | loop s | L1 rho | L1 v | L1 p |")
+    print("|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        print(f"| {r['setting']} | {r['n']} | {r['atoms']} | {r['steps']} | {r['seconds']:.3g} "
+              f"| {r['error']:.3e} | {r['error_v']:.3e} | {r['error_p']:.3e} |")
+    print()
+    print(ratio_table(rows, "LAMMPS sph/idealgas"))
+    pareto_plot(rows, list(SETTINGS), os.path.join(args.out, "sod_pareto.png"),
+                "L1 error of rho, |x| < 0.4", "Sod shock tube, t = 0.15 (labels: n)")
+
+
+if __name__ == "__main__":
+    main()
