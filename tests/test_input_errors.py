@@ -159,6 +159,9 @@ ERRORS = [
     ("hub", VISCOUS + "fix int all sph/godunov/integrate rkl2 8\n"
             "fix grow all deform 1 x erate 0.01 remap v\nrun 0",
      "forwards the ghosts' velocities as they are, which fix deform remap v would shift"),
+    ("hub", VISCOUS + "group left id <= 32\ngroup right id > 32\n"
+            "fix a left sph/godunov/integrate rkl2 4\nfix b right sph/godunov/integrate\nrun 0",
+     "Fix sph/godunov/integrate a rkl2: another fix sph/godunov/integrate is defined"),
     ("hub", "fix int all sph/godunov/integrate external leapfrog",
      "external must be verlet or euler, not leapfrog"),
     ("hub", VISCOUS + "fix int all sph/godunov/integrate\nfix wall all sph/godunov/block vx 0.0\n"

@@ -92,6 +92,10 @@ int FixSPHGodunovIntegrate::setmask()
 void FixSPHGodunovIntegrate::init()
 {
   hub_ = FixSPHGodunov::find(lmp, "Fix sph/godunov/integrate");
+  // the stages advance this fix's group alone, with every other atom's v held
+  if (rkl2_stages_max_ > 0 && modify->get_fix_by_style("^sph/godunov/integrate$").size() > 1)
+    error->all(FLERR, "Fix sph/godunov/integrate {} rkl2: another fix sph/godunov/integrate is "
+               "defined; with rkl2 one fix must integrate all the fluid (one group)", id);
   blocks_.clear();
   int overlap = 0;
   for (auto other : modify->get_fix_by_style("^sph/godunov/block$")) {

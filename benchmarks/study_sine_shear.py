@@ -1,0 +1,132 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
+"""Study (not a test): error against wall time on the decaying sine shear, the viscous
+operators without walls. v_x = A sin(2 pi y) on a periodic n x n lattice (rho = 1, nu = 0.1,
+A = 0.01) decays as exp(-nu k^2 t); the error is the rms of v_x against that at 0.3 e-folds,
+in A. Our settings against LAMMPS's sph/taitwater/morris (Lucy kernel of support 3 dx, Tait
+c = 1, dt = min(0.125 dx^2/nu, 0.25 dx/c)), interleaved by resolution in one invocation, one
+rank, loop time (median of --repeat, one for runs over 20 s). Writes a Markdown table and
+docs/figures/sine_shear_pareto.png.
+
+usage: python benchmarks/study_sine_shear.py [--sizes 16 32 64 128 320] [--repeat 3]
+"""
+
+import argparse
+import json
+import math
+import os
+import tempfile
+
+import numpy as np
+
+from pareto import REPO, lmp, loop_totals, pareto_plot, ratio_table, timed
+from sphgodunov.couette import read_dump
+
+NU, AMPLITUDE, EFOLDS = 0.1, 0.01, 0.3
+K = 2.0 * math.pi
+T_END = EFOLDS / (NU * K * K)
+EXPLICIT_LARGEST = 128
+
+LATTICE = """
+units lj
+dimension 2
+boundary p p p
+atom_style {atom_style}
+comm_modify vel yes
+lattice sq {density} origin 0.5 0.5 0.0
+region box block 0 1 0 1 -0.5 0.5 units box
+create_box 1 box
+create_atoms 1 box
+mass 1 {mass}
+neighbor {skin} bin
+variable vx atom {amplitude}*sin({k}*y)
+velocity all set v_vx 0 0 units box
+"""
+OURS = """
+fix sph all sph/godunov cutoff {rc} eta 1.0
+{pair}
+fix integrate all sph/godunov/integrate {integrate} until {t_end}
+run 100000000
+write_dump all custom {dump} id y vx modify format float %.16g
+"""
+MORRIS = """
+set group all sph/rho 1.0
+pair_style sph/taitwater/morris
+pair_coeff * * 1.0 1.0 {nu} {h}
+fix integrate all sph
+timestep {dt}
+run {steps}
+write_dump all custom {dump} id y vx modify format float %.16g
+"""
+SETTINGS = {
+    "double sum, explicit (the paper)": ("pair_style sph/viscous/double-sum\npair_coeff * * {nu}",
+                                         "cvisc 0.125"),
+    "double sum corrected, rkl2 32, dtmax 0.005": (
+        "pair_style sph/viscous/double-sum gradient corrected\npair_coeff * * {nu}",
+        "cvisc 0.5 rkl2 32 dtmax 0.005"),
+    "single sum, rkl2 32, dtmax 0.005": ("pair_style sph/viscous/single-sum\npair_coeff * * {nu}",
+                                         "cvisc 0.5 rkl2 32 dtmax 0.005"),
+    "LAMMPS sph/taitwater/morris": None,
+}
+
+
+def run(name, n):
+    dx = 1.0 / n
+    with tempfile.TemporaryDirectory() as out:
+        dump = os.path.join(out, "end.dump")
+        common = dict(density=n * n, mass=dx * dx, skin=0.3 * dx, amplitude=AMPLITUDE, k=K,
+                      nu=NU, dump=dump)
+        if SETTINGS[name] is None:
+            dt_max = min(0.125 * dx * dx / NU, 0.25 * dx)
+            steps = math.ceil(T_END / dt_max)
+            script = (LATTICE + MORRIS).format(atom_style="sph", h=3.0 * dx, dt=T_END / steps,
+                                               steps=steps, **common)
+        else:
+            pair, integrate = SETTINGS[name]
+            script = (LATTICE + OURS).format(atom_style="atomic", rc=3.0 * math.sqrt(2.0) * dx * 1.02,
+                                             pair=pair.format(nu=NU), integrate=integrate,
+                                             t_end=T_END, **common)
+        path = os.path.join(out, "in.sine")
+        with open(path, "w") as f:
+            f.write(script)
+        seconds, atoms, steps = loop_totals(lmp(["-in", path, "-log", "none", "-nocite"], out))
+        d = read_dump(dump)
+    exact = AMPLITUDE * math.exp(-EFOLDS) * np.sin(K * d["y"])
+    error = float(np.sqrt(np.mean((d["vx"] - exact) ** 2)) / AMPLITUDE)
+    return seconds, (atoms, steps, error)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sizes", type=int, nargs="+", default=[16, 32, 64, 128, 320])
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--out", default=os.path.join(REPO, "docs", "figures"))
+    parser.add_argument("--rows", help="a JSON-lines file of rows from an earlier run")
+    args = parser.parse_args()
+    rows = []
+    if args.rows:
+        with open(args.rows) as f:
+            rows = [json.loads(line) for line in f if line.startswith("{")]
+    else:
+        for n in args.sizes:
+            for name in SETTINGS:
+                if name.endswith("(the paper)") and n > EXPLICIT_LARGEST:
+                    continue    # its cost grows as n^4: 1e5 particles would take 20 minutes
+                seconds, (atoms, steps, error) = timed(lambda: run(name, n), args.repeat)
+                row = {"setting": name, "n": n, "atoms": atoms, "steps": steps,
+                       "seconds": seconds, "error": error}
+                rows.append(row)
+                print(json.dumps(row), flush=True)
+    print("| setting | n | steps | loop s | rms error / A |")
+    print("|---|---|---|---|---|")
+    for r in rows:
+        print(f"| {r['setting']} | {r['n']} | {r['steps']} | {r['seconds']:.3g} | "
+              f"{r['error']:.2e} |")
+    print()
+    print(ratio_table(rows, "LAMMPS sph/taitwater/morris"))
+    pareto_plot(rows, list(SETTINGS), os.path.join(args.out, "sine_shear_pareto.png"),
+                "rms error of v_x against A exp(-nu k^2 t), in A",
+                "decaying sine shear, nu = 0.1, 0.3 e-folds (labels: n)")
+
+
+if __name__ == "__main__":
+    main()
