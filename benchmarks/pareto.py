@@ -56,6 +56,8 @@ def ratio_table(rows, reference):
     """Markdown: for each row not of the reference setting, the reference's error at the row's
     time over the row's error, and the reference's time at the row's error over the row's."""
     ref = [r for r in rows if r["setting"] == reference]
+    if not ref:
+        return f"(no rows of {reference})"
     rt, re_ = [r["seconds"] for r in ref], [r["error"] for r in ref]
     lines = [f"| setting | n | error ratio at equal time ({reference} / ours) | "
              f"time ratio at equal error |", "|---|---|---|---|"]
@@ -73,7 +75,7 @@ def ratio_table(rows, reference):
 def pareto_plot(rows, settings, png, ylabel, title, reference_prefix="LAMMPS"):
     """Error against wall time, log-log, one curve per setting over resolution."""
     from sphgodunov.plots import plt, save
-    fig, ax = plt.subplots(figsize=(6.4, 4.6))
+    fig, ax = plt.subplots(figsize=(9.0, 4.6))
     for name in settings:
         mine = sorted((r for r in rows if r["setting"] == name), key=lambda r: r["seconds"])
         if not mine:
@@ -87,4 +89,5 @@ def pareto_plot(rows, settings, png, ylabel, title, reference_prefix="LAMMPS"):
     ax.set_ylabel(ylabel)
     ax.set_title(title)
     ax.grid(True, which="both", alpha=0.3)
-    save(fig, png, legend_axis=ax)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    save(fig, png)

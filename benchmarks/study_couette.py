@@ -37,6 +37,13 @@ SETTINGS = [
     ("single sum, rkl2 32, dtmax 0.002 t_nu", "in.couette",
      {"viscous": "single-sum", "rkl2": 32, "cvisc": 0.5, "dtmax": 0.02},
      [16, 23, 32, 45, 64, 90, 128, 181]),
+    # the same with rigid walls that do not know the solution, as LAMMPS's
+    ("double sum corrected, rkl2 32, dtmax 0.002 t_nu, plain walls", "in.couette",
+     {"gradient": "corrected", "rkl2": 32, "cvisc": 0.5, "dtmax": 0.02, "walls": "plain"},
+     [16, 23, 32, 45, 64, 90, 128]),
+    ("single sum, rkl2 32, dtmax 0.002 t_nu, plain walls", "in.couette",
+     {"viscous": "single-sum", "rkl2": 32, "cvisc": 0.5, "dtmax": 0.02, "walls": "plain"},
+     [16, 23, 32, 45, 64, 90, 128]),
     ("LAMMPS sph/taitwater/morris", "in.couette.lammps-sph", {}, [25, 50, 100, 200]),
 ]
 REFERENCE = {"rkl2": 2, "cvisc": 0.03125, "dtmax": 0}
@@ -65,12 +72,14 @@ def by_id(profile):
     return profile["vx"][order]
 
 
-def study(repeat, quick, dt_check):
+def study(repeat, quick, dt_check, only):
     rows = []
     # interleave the settings resolution by resolution, so that drift hits them alike
     for level in range(max(len(s[3]) for s in SETTINGS)):
         for name, input_file, variables, sizes in SETTINGS:
             if level >= len(sizes) or (quick and level > 2):
+                continue
+            if only and not any(word in name for word in only):
                 continue
             n = sizes[level]
             seconds, (atoms, steps, profile) = timed(
@@ -104,12 +113,14 @@ def main():
                         help="measure the time-step error up to this n")
     parser.add_argument("--out", default=os.path.join(REPO, "docs", "figures"))
     parser.add_argument("--rows", help="a JSON-lines file of rows from an earlier run")
+    parser.add_argument("--settings", nargs="+", help="run only the settings whose names "
+                        "contain one of these words")
     args = parser.parse_args()
     if args.rows:
         with open(args.rows) as f:
             rows = [json.loads(line) for line in f if line.startswith("{")]
     else:
-        rows = study(args.repeat, args.quick, args.dt_check)
+        rows = study(args.repeat, args.quick, args.dt_check, args.settings)
     print(table(rows))
     pareto_plot(rows, [s[0] for s in SETTINGS], os.path.join(args.out, "couette_pareto.png"),
                 "rms error of v_x against eq. (26), in v0",
