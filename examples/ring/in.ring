@@ -9,7 +9,7 @@
 #   usage: lmp -in in.ring [-var nu 3e-3] [-var data ring.data] [-var out out]
 #          [-var viscous double-sum|single-sum|none] [-var hcap 0.06] [-var tauend 0.168]
 #          [-var vopts "zigzag 0.1"] [-var order 1] [-var cs 0.03] [-var cvisc 0.03]
-#          [-var soften 0.05] [-var cacc 0.1] [-var external euler] [-var lists cutoff]
+#          [-var rkl2 8 -var cvisc 0.5] [-var soften 0.05] [-var cacc 0.1] [-var external euler] [-var lists cutoff]
 #          [-var margin 0.1]
 #   about 1.5 minutes on one core to tau = 0.168 (docs/disc.md gives what it shows)
 
@@ -34,6 +34,8 @@ variable tauend  index 0.168      # run to this tau
 variable out     index out        # folder of the snapshots
 variable vopts   index ""         # more keywords of the viscous style, e.g. "zigzag 0.1"
 variable cvisc   index 0.125      # viscous step dt = cvisc h^2/nu
+variable rkl2    index 0          # N >= 2: the viscosity by RKL2 super-time-stepping, at most N
+                                  # stages per step (then cvisc 0.5 is a stage's stable step)
 
 variable rc      equal 3.0*sqrt(2.0)*${hcap}   # the mutually smoothed Gaussian's support
 variable tnu     equal 1.0/(12.0*${nu})   # t per unit tau (eq. 40); with viscous none nu
@@ -69,7 +71,7 @@ pair_coeff      * * sph/viscous/${viscous} ${nu}
 label           pair_done
 fix             star all sph/godunov/gravity 1.0 0 0 0 accrete ${accrete} soften ${soften} cacc ${cacc}
 fix_modify      star energy yes
-fix             integrate all sph/godunov/integrate cvisc ${cvisc} external ${external}
+fix             integrate all sph/godunov/integrate cvisc ${cvisc} external ${external} rkl2 ${rkl2}
 
 # ---- output: tau, the step and its limits, the mass, angular momentum and number accreted ----
 variable        tau equal ${tau0}+time/${tnu}
@@ -86,7 +88,7 @@ shell           mkdir ${out}
 variable        tauout index 0.016 0.054 0.168
 label           next_output
 if              "${tauout} > ${tauend}" then "jump SELF done"
-fix             integrate all sph/godunov/integrate cvisc ${cvisc} external ${external} until $((v_tauout-v_tau0)*v_tnu)
+fix             integrate all sph/godunov/integrate cvisc ${cvisc} external ${external} rkl2 ${rkl2} until $((v_tauout-v_tau0)*v_tnu)
 run             100000000
 write_dump      all custom ${out}/ring_${tauout}.dump id x y vx vy d_rho d_h &
                 modify sort id format float %.16g
