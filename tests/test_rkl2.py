@@ -89,13 +89,13 @@ def conservation_run(commands_after):
     " pair_coeff * * godunov/sph 1.4\n pair_coeff * * sph/viscous/double-sum 0.05\n"
     " set group all d_u 2.0"])
 def test_rkl2_keeps_momentum_and_total_energy(pair):
-    # 20 steps of 6 stages: measured |dE|/E 2e-16 to 7e-16 and |dp| below 3e-18 (the momentum
-    # is about 1e-3); the viscous heating is positive on every particle. With GSPH the step is
-    # the CFL one and the stages follow from it (measured 2 per step).
+    # 5 steps of 6 stages: measured |dE|/E 2.1e-16 to 4.3e-16 and |dp| 2.1e-18 to 5.2e-18 (the
+    # momentum is about 7e-5); the total heating is positive (a particle's need not be). With
+    # GSPH the step is the CFL one and the stages follow from it (measured 2 per step).
     (e0, p0), (e1, p1), heating, stages = conservation_run(
         pair + "\n fix integrate all sph/godunov/integrate cvisc 0.5 rkl2 6")
-    assert abs(e1 - e0) / e0 < 5e-15
-    assert np.abs(p1 - p0).max() < 1e-16
+    assert abs(e1 - e0) / e0 < 2e-15
+    assert np.abs(p1 - p0).max() < 5e-17
     if "godunov" not in pair:
         assert np.sum(heating) > 0.0 and stages == 6
     else:
