@@ -21,43 +21,18 @@ import subprocess
 import sys
 import tempfile
 
+from pareto import FIXED_STEP_RUN, SHEAR_LATTICE, shear_lattice
+
 LOOP = re.compile(r"Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 NEIGHS = re.compile(r"Ave neighs/atom = ([\d.]+)")
 PAIRS = re.compile(r"^\s*\d+\s+([\d.eE+-]+)\s*$", re.M)    # thermo: step f_sph[7]
 
-COMMON = """
-units lj
-dimension 2
-boundary p p p
-comm_modify vel yes
-lattice sq {density} origin 0.5 0.5 0.0
-region box block 0 1 0 1 -0.5 0.5 units box
-create_box 1 box
-create_atoms 1 box
-mass 1 {mass}
-neighbor {skin} bin
-variable vx atom 0.01*sin(2*PI*y)
-velocity all set v_vx 0 0 units box
-"""
-
-OURS = """
-atom_style atomic
-""" + COMMON + """
-fix sph all sph/godunov cutoff {rc} eta 1.0
-set group all d_u 0.9
-{pair}
-fix int all sph/godunov/integrate adapt no
-timestep {dt}
-thermo_style custom step f_sph[7]
-thermo {steps}
-run {steps}
-"""
+# ours report the pairs of their half list (the hub's vector [7])
+OURS = SHEAR_LATTICE + FIXED_STEP_RUN
 
 # LAMMPS's SPH package: Lucy kernel of support h (our neighbour radius, or 3 dx as in its
 # examples); density by its continuity equation (fix sph integrates rho, e, v, x)
-LAMMPS_SPH = """
-atom_style sph
-""" + COMMON + """
+LAMMPS_SPH = SHEAR_LATTICE + """
 set group all sph/rho 1.0
 set group all sph/e {esph}    # energy per particle: m u
 {pair}
@@ -117,11 +92,11 @@ def main():
           " ".join(f"{f'us/p/step {r} rank':>17}" for r in args.ranks) + f" {'ns/pair':>8}")
     for n in args.sizes:
         dx = 1.0 / n
-        rc = 3 * 2 ** 0.5 * dx * 1.02
-        fields = dict(density=n * n, mass=dx * dx, esph=0.9 * dx * dx, skin=0.3 * dx, rc=rc,
-                      dt=0.1 * dx, steps=args.steps)
-        texts = [(name, OURS.format(pair=pair, **fields)) for name, pair in CASES.items()]
-        texts += [(name, LAMMPS_SPH.format(pair=pair.format(h=rc if width is None else width * dx),
+        fields = dict(shear_lattice(n), esph=0.9 * dx * dx, dt=0.1 * dx, steps=args.steps)
+        texts = [(name, OURS.format(pair=pair, extra="thermo_style custom step f_sph[7]", **fields))
+                 for name, pair in CASES.items()]
+        fields["atom_style"] = "sph"
+        texts += [(name, LAMMPS_SPH.format(pair=pair.format(h=fields["rc"] if width is None else width * dx),
                                            **fields)) for name, pair, width in LAMMPS_CASES]
         for name, text in texts:
             cells = []

@@ -12,12 +12,10 @@ usage: python benchmarks/bench_scaling.py [--n 200] [--steps 50] [--repeat 3]
 """
 
 import argparse
-import os
 import re
 import statistics
-import tempfile
 
-from pareto import lmp, loop_totals
+from pareto import FIXED_STEP_RUN, SHEAR_LATTICE, loop_totals, run_script, shear_lattice
 
 STATS = re.compile(r"^(Nlocal|Nghost|Neighs):\s+([\d.eE+-]+) ave\s+([\d.eE+-]+) max\s+([\d.eE+-]+) min",
                    re.M)
@@ -29,40 +27,11 @@ CASES = {
     "double sum alone": "pair_style sph/viscous/double-sum\npair_coeff * * 0.01",
 }
 
-SCRIPT = """
-units lj
-dimension 2
-boundary p p p
-atom_style atomic
-comm_modify vel yes
-lattice sq {density} origin 0.5 0.5 0.0
-region box block 0 1 0 1 -0.5 0.5 units box
-create_box 1 box
-create_atoms 1 box
-mass 1 {mass}
-neighbor {skin} bin
-variable vx atom 0.01*sin(2*PI*y)
-velocity all set v_vx 0 0 units box
-fix sph all sph/godunov cutoff {rc} eta 1.0
-set group all d_u 0.9
-{pair}
-fix int all sph/godunov/integrate adapt no
-timestep {dt}
-thermo {steps}
-run {steps}
-"""
-
-
 def run(n, steps, pair, ranks):
-    dx = 1.0 / n
-    text = SCRIPT.format(density=n * n, mass=dx * dx, skin=0.3 * dx, rc=3.0 * 2 ** 0.5 * dx * 1.02,
-                         pair=pair, dt=0.05 * dx, steps=steps)
-    with tempfile.NamedTemporaryFile("w", suffix=".in", delete=False) as f:
-        f.write(text)
-    try:
-        out = lmp(["-in", f.name, "-log", "none", "-nocite"], os.getcwd(), ranks=ranks)
-    finally:
-        os.unlink(f.name)
+    fields = shear_lattice(n)
+    text = (SHEAR_LATTICE + FIXED_STEP_RUN).format(pair=pair, extra="", dt=0.05 / n,
+                                                   steps=steps, **fields)
+    out = run_script(text, ranks)
     seconds, atoms, nsteps = loop_totals(out)
     stats = {name: (float(ave), float(high)) for name, ave, high, _ in STATS.findall(out)}
     return seconds, atoms, nsteps, stats

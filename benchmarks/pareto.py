@@ -1,7 +1,9 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
-"""What the error-against-time studies share: running lmp and timing its loop, the median of
-repeats, the side-by-side ratios against a reference curve, and the Pareto plot."""
+"""What the benchmarks and the error-against-time studies share: running lmp and timing its
+loop, the periodic shear lattice, the median of repeats, the rows of a study (run or read back),
+the side-by-side ratios against a reference curve, and the Pareto plot."""
 
+import json
 import os
 import re
 import statistics
@@ -14,6 +16,67 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(REPO, "python"))
 LOOP = re.compile(r"Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 LONG_RUN = 20.0    # seconds: runs longer than this are timed once (their noise is small)
+
+# n x n particles at the cell centres of a periodic unit square, rho = 1, v_x = A sin(k y)
+SHEAR_LATTICE = """
+units lj
+dimension 2
+boundary p p p
+atom_style {atom_style}
+comm_modify vel yes
+lattice sq {density} origin 0.5 0.5 0.0
+region box block 0 1 0 1 -0.5 0.5 units box
+create_box 1 box
+create_atoms 1 box
+mass 1 {mass}
+neighbor {skin} bin
+variable vx atom {amplitude}*sin({k}*y)
+velocity all set v_vx 0 0 units box
+"""
+# our styles on it at a fixed step: the hub at the mutually smoothed Gaussian's support
+FIXED_STEP_RUN = """
+fix sph all sph/godunov cutoff {rc} eta 1.0
+set group all d_u 0.9
+{pair}
+fix int all sph/godunov/integrate adapt no
+{extra}
+timestep {dt}
+thermo {steps}
+run {steps}
+"""
+
+
+def shear_lattice(n, atom_style="atomic", amplitude=0.01, k="2*PI"):
+    """The fields of SHEAR_LATTICE for n x n particles, with the hub's cutoff rc and a step."""
+    dx = 1.0 / n
+    return dict(atom_style=atom_style, density=n * n, mass=dx * dx, skin=0.3 * dx,
+                amplitude=amplitude, k=k, rc=3.0 * 2 ** 0.5 * dx * 1.02)
+
+
+def run_script(text, ranks=1):
+    """Run an input script given as text; returns lmp's output."""
+    import tempfile
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "in.script")
+        with open(path, "w") as f:
+            f.write(text)
+        return lmp(["-in", path, "-log", "none", "-nocite"], folder, ranks=ranks)
+
+
+def study_rows(rows_file, cells, measure, repeat):
+    """The rows of a study: read back from rows_file (JSON lines) if given, else measured,
+    each of cells (setting, n) as measure(setting, n) -> (seconds, row fields), the median
+    of repeat timings, printed as JSON lines as they come."""
+    if rows_file:
+        with open(rows_file) as f:
+            return [json.loads(line) for line in f if line.startswith("{")]
+    rows = []
+    for setting, n in cells:
+        seconds, fields = timed(lambda: measure(setting, n), repeat)
+        row = {"setting": setting, "n": n, "seconds": seconds, **fields}
+        rows.append(row)
+        print(json.dumps(row), flush=True)
+    return rows
 
 
 def lmp(arguments, cwd, ranks=1):
@@ -91,3 +154,15 @@ def pareto_plot(rows, settings, png, ylabel, title, reference_prefix="LAMMPS"):
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     save(fig, png)
+
+
+def report(rows, columns, reference, settings, png, ylabel, title):
+    """Print the rows as a Markdown table (columns: (header, key, format)), the ratios against
+    the reference setting, and draw the Pareto plot."""
+    print("| " + " | ".join(header for header, _, _ in columns) + " |")
+    print("|" + "---|" * len(columns))
+    for r in rows:
+        print("| " + " | ".join(format(r[key], spec) for _, key, spec in columns) + " |")
+    print()
+    print(ratio_table(rows, reference))
+    pareto_plot(rows, settings, png, ylabel, title)

@@ -11,14 +11,13 @@ usage: python benchmarks/study_sine_shear.py [--sizes 16 32 64 128 320] [--repea
 """
 
 import argparse
-import json
 import math
 import os
 import tempfile
 
 import numpy as np
 
-from pareto import REPO, lmp, loop_totals, pareto_plot, ratio_table, timed
+from pareto import REPO, SHEAR_LATTICE, lmp, loop_totals, report, shear_lattice, study_rows
 from sphgodunov.couette import read_dump
 
 NU, AMPLITUDE, EFOLDS = 0.1, 0.01, 0.3
@@ -26,21 +25,6 @@ K = 2.0 * math.pi
 T_END = EFOLDS / (NU * K * K)
 EXPLICIT_LARGEST = 128
 
-LATTICE = """
-units lj
-dimension 2
-boundary p p p
-atom_style {atom_style}
-comm_modify vel yes
-lattice sq {density} origin 0.5 0.5 0.0
-region box block 0 1 0 1 -0.5 0.5 units box
-create_box 1 box
-create_atoms 1 box
-mass 1 {mass}
-neighbor {skin} bin
-variable vx atom {amplitude}*sin({k}*y)
-velocity all set v_vx 0 0 units box
-"""
 OURS = """
 fix sph all sph/godunov cutoff {rc} eta 1.0
 {pair}
@@ -73,18 +57,17 @@ def run(name, n):
     dx = 1.0 / n
     with tempfile.TemporaryDirectory() as out:
         dump = os.path.join(out, "end.dump")
-        common = dict(density=n * n, mass=dx * dx, skin=0.3 * dx, amplitude=AMPLITUDE, k=K,
-                      nu=NU, dump=dump)
         if SETTINGS[name] is None:
+            fields = shear_lattice(n, atom_style="sph", amplitude=AMPLITUDE, k=K)
             dt_max = min(0.125 * dx * dx / NU, 0.25 * dx)
             steps = math.ceil(T_END / dt_max)
-            script = (LATTICE + MORRIS).format(atom_style="sph", h=3.0 * dx, dt=T_END / steps,
-                                               steps=steps, **common)
+            script = (SHEAR_LATTICE + MORRIS).format(h=3.0 * dx, dt=T_END / steps, steps=steps,
+                                                     nu=NU, dump=dump, **fields)
         else:
+            fields = shear_lattice(n, amplitude=AMPLITUDE, k=K)
             pair, integrate = SETTINGS[name]
-            script = (LATTICE + OURS).format(atom_style="atomic", rc=3.0 * math.sqrt(2.0) * dx * 1.02,
-                                             pair=pair.format(nu=NU), integrate=integrate,
-                                             t_end=T_END, **common)
+            script = (SHEAR_LATTICE + OURS).format(pair=pair.format(nu=NU), integrate=integrate,
+                                                   t_end=T_END, dump=dump, **fields)
         path = os.path.join(out, "in.sine")
         with open(path, "w") as f:
             f.write(script)
@@ -92,7 +75,7 @@ def run(name, n):
         d = read_dump(dump)
     exact = AMPLITUDE * math.exp(-EFOLDS) * np.sin(K * d["y"])
     error = float(np.sqrt(np.mean((d["vx"] - exact) ** 2)) / AMPLITUDE)
-    return seconds, (atoms, steps, error)
+    return seconds, {"atoms": atoms, "steps": steps, "error": error}
 
 
 def main():
@@ -102,30 +85,16 @@ def main():
     parser.add_argument("--out", default=os.path.join(REPO, "docs", "figures"))
     parser.add_argument("--rows", help="a JSON-lines file of rows from an earlier run")
     args = parser.parse_args()
-    rows = []
-    if args.rows:
-        with open(args.rows) as f:
-            rows = [json.loads(line) for line in f if line.startswith("{")]
-    else:
-        for n in args.sizes:
-            for name in SETTINGS:
-                if name.endswith("(the paper)") and n > EXPLICIT_LARGEST:
-                    continue    # its cost grows as n^4: 1e5 particles would take 20 minutes
-                seconds, (atoms, steps, error) = timed(lambda: run(name, n), args.repeat)
-                row = {"setting": name, "n": n, "atoms": atoms, "steps": steps,
-                       "seconds": seconds, "error": error}
-                rows.append(row)
-                print(json.dumps(row), flush=True)
-    print("| setting | n | steps | loop s | rms error / A |")
-    print("|---|---|---|---|---|")
-    for r in rows:
-        print(f"| {r['setting']} | {r['n']} | {r['steps']} | {r['seconds']:.3g} | "
-              f"{r['error']:.2e} |")
-    print()
-    print(ratio_table(rows, "LAMMPS sph/taitwater/morris"))
-    pareto_plot(rows, list(SETTINGS), os.path.join(args.out, "sine_shear_pareto.png"),
-                "rms error of v_x against A exp(-nu k^2 t), in A",
-                "decaying sine shear, nu = 0.1, 0.3 e-folds (labels: n)")
+    # the explicit step's cost grows as n^4: 1e5 particles would take 20 minutes
+    cells = [(name, n) for n in args.sizes for name in SETTINGS
+             if not (name.endswith("(the paper)") and n > EXPLICIT_LARGEST)]
+    rows = study_rows(args.rows, cells, run, args.repeat)
+    report(rows, [("setting", "setting", ""), ("n", "n", "d"), ("steps", "steps", "d"),
+                  ("loop s", "seconds", ".3g"), ("rms error / A", "error", ".2e")],
+           "LAMMPS sph/taitwater/morris", list(SETTINGS),
+           os.path.join(args.out, "sine_shear_pareto.png"),
+           "rms error of v_x against A exp(-nu k^2 t), in A",
+           "decaying sine shear, nu = 0.1, 0.3 e-folds (labels: n)")
 
 
 if __name__ == "__main__":

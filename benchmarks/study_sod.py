@@ -9,11 +9,10 @@ usage: python benchmarks/study_sod.py [--sizes 50 100 200 400] [--repeat 3] [--o
 """
 
 import argparse
-import json
 import os
 import tempfile
 
-from pareto import LOOP, REPO, lmp, pareto_plot, ratio_table, timed
+from pareto import LOOP, REPO, lmp, report, study_rows
 from sphgodunov.couette import read_dump
 from sphgodunov.shocktube import from_lammps_sph, l1_errors
 
@@ -30,8 +29,9 @@ SETTINGS = {
 }
 
 
-def run(n, input_file, scheme, variables):
-    """Seconds of the loop to t = 0.15, atoms, steps and the L1 errors."""
+def run(name, n):
+    """Seconds of the loop to t = 0.15; atoms, steps and the L1 errors."""
+    input_file, scheme, variables = SETTINGS[name]
     with tempfile.TemporaryDirectory() as out:
         arguments = ["-in", input_file, "-log", "none", "-nocite", "-var", "n", str(n),
                      "-var", "out", out]
@@ -46,7 +46,9 @@ def run(n, input_file, scheme, variables):
         dump = from_lammps_sph(dump)
     # the longest loop is the run to t = 0.15 (the others are run 0)
     seconds, _, steps, atoms = max(LOOP.findall(text), key=lambda m: int(m[2]))
-    return float(seconds), (int(atoms), int(steps), l1_errors(dump, 0.15))
+    errors = l1_errors(dump, 0.15)
+    return float(seconds), {"atoms": int(atoms), "steps": int(steps), "error": errors["rho"],
+                            "error_v": errors["v"], "error_p": errors["p"]}
 
 
 def main():
@@ -58,31 +60,15 @@ def main():
     parser.add_argument("--settings", nargs="+", help="run only the settings whose names "
                         "contain one of these words")
     args = parser.parse_args()
-    rows = []
-    if args.rows:
-        with open(args.rows) as f:
-            rows = [json.loads(line) for line in f if line.startswith("{")]
-    else:
-        for n in args.sizes:    # all settings at one resolution, then the next
-            for name, (input_file, scheme, variables) in SETTINGS.items():
-                if args.settings and not any(word in name for word in args.settings):
-                    continue
-                seconds, (atoms, steps, errors) = timed(
-                    lambda: run(n, input_file, scheme, variables), args.repeat)
-                row = {"setting": name, "n": n, "atoms": atoms, "steps": steps,
-                       "seconds": seconds, "error": errors["rho"], "error_v": errors["v"],
-                       "error_p": errors["p"]}
-                rows.append(row)
-                print(json.dumps(row), flush=True)
-    print("| setting | n | atoms | steps | loop s | L1 rho | L1 v | L1 p |")
-    print("|---|---|---|---|---|---|---|---|")
-    for r in rows:
-        print(f"| {r['setting']} | {r['n']} | {r['atoms']} | {r['steps']} | {r['seconds']:.3g} "
-              f"| {r['error']:.3e} | {r['error_v']:.3e} | {r['error_p']:.3e} |")
-    print()
-    print(ratio_table(rows, "LAMMPS sph/idealgas"))
-    pareto_plot(rows, list(SETTINGS), os.path.join(args.out, "sod_pareto.png"),
-                "L1 error of rho, |x| < 0.4", "Sod shock tube, t = 0.15 (labels: n)")
+    # all settings at one resolution, then the next
+    cells = [(name, n) for n in args.sizes for name in SETTINGS
+             if not args.settings or any(word in name for word in args.settings)]
+    rows = study_rows(args.rows, cells, run, args.repeat)
+    report(rows, [("setting", "setting", ""), ("n", "n", "d"), ("atoms", "atoms", "d"),
+                  ("steps", "steps", "d"), ("loop s", "seconds", ".3g"), ("L1 rho", "error", ".3e"),
+                  ("L1 v", "error_v", ".3e"), ("L1 p", "error_p", ".3e")],
+           "LAMMPS sph/idealgas", list(SETTINGS), os.path.join(args.out, "sod_pareto.png"),
+           "L1 error of rho, |x| < 0.4", "Sod shock tube, t = 0.15 (labels: n)")
 
 
 if __name__ == "__main__":
