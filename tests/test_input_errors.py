@@ -162,6 +162,9 @@ ERRORS = [
     ("hub", VISCOUS + "group left id <= 32\ngroup right id > 32\n"
             "fix a left sph/godunov/integrate rkl2 4\nfix b right sph/godunov/integrate\nrun 0",
      "Fix sph/godunov/integrate a rkl2: another fix sph/godunov/integrate is defined"),
+    ("hub", VISCOUS + "group wall id <= 8\ngroup fluid id > 8\nset group wall d_rho 1.0\n"
+            "fix w wall sph/godunov/block vx 0.0\nfix int fluid sph/godunov/integrate rkl2 4\nrun 0",
+     "fix w (sph/godunov/block) is defined before it and would move its blocks before the viscous stages"),
     ("hub", "fix int all sph/godunov/integrate external leapfrog",
      "external must be verlet or euler, not leapfrog"),
     ("hub", VISCOUS + "fix int all sph/godunov/integrate\nfix wall all sph/godunov/block vx 0.0\n"

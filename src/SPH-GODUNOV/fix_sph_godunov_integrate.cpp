@@ -97,6 +97,17 @@ void FixSPHGodunovIntegrate::init()
     error->all(FLERR, "Fix sph/godunov/integrate {} rkl2: another fix sph/godunov/integrate is "
                "defined; with rkl2 one fix must integrate all the fluid (one group)", id);
   blocks_.clear();
+  // the stages run in this fix's initial_integrate, before the blocks move in theirs
+  if (rkl2_stages_max_ > 0) {
+    bool integrator_seen = false;
+    for (Fix *fix : modify->get_fix_list()) {
+      if (fix == this) integrator_seen = true;
+      if (!integrator_seen && utils::strmatch(fix->style, "^sph/godunov/block$"))
+        error->all(FLERR, "Fix sph/godunov/integrate {} rkl2: fix {} (sph/godunov/block) is "
+                   "defined before it and would move its blocks before the viscous stages; "
+                   "define fix sph/godunov/integrate first", id, fix->id);
+    }
+  }
   int overlap = 0;
   for (auto other : modify->get_fix_by_style("^sph/godunov/block$")) {
     if (rkl2_stages_max_ > 0) blocks_.push_back(dynamic_cast<FixSPHGodunovBlock *>(other));
