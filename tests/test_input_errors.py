@@ -165,6 +165,8 @@ ERRORS = [
     ("hub", VISCOUS + "group wall id <= 8\ngroup fluid id > 8\nset group wall d_rho 1.0\n"
             "fix w wall sph/godunov/block vx 0.0\nfix int fluid sph/godunov/integrate rkl2 4\nrun 0",
      "fix w (sph/godunov/block) is defined before it and would move its blocks before the viscous stages"),
+    ("hub", "fix w all sph/godunov/block vx 0.0 wall sticky",
+     "Fix sph/godunov/block wall must be prescribed or noslip, not sticky"),
     ("hub", "fix int all sph/godunov/integrate external leapfrog",
      "external must be verlet or euler, not leapfrog"),
     ("hub", VISCOUS + "fix int all sph/godunov/integrate\nfix wall all sph/godunov/block vx 0.0\n"

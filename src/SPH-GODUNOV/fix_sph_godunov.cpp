@@ -343,7 +343,9 @@ void FixSPHGodunov::collect_requests()
   frozen_groupbit_ = 0;
   planner_ = nullptr;
   limiters_.clear();
+  boundaries_.clear();
   for (Fix *fix : modify->get_fix_list()) {
+    if (auto boundary = dynamic_cast<BoundaryVelocity *>(fix)) boundaries_.push_back(boundary);
     int dim = 0;
     auto frozen = static_cast<int *>(fix->extract("sph_godunov_frozen_state", dim));
     if (frozen && *frozen) frozen_groupbit_ |= fix->groupbit;
@@ -593,6 +595,8 @@ void FixSPHGodunov::pre_force(int)
   comm_stage_ = CommStage::DensityAndSmoothing;
   comm->forward_comm(this, pressure_source_ ? 3 : 2);
 
+  if (!boundaries_.empty()) update_boundary_velocities(true);
+
   if (pressure_source_)
     pressure_source_->pressure_and_sound_speed(nall, density(), internal_energy(), pressure_,
                                                sound_speed_);
@@ -692,6 +696,15 @@ bool FixSPHGodunov::velocity_gradient_in_force_pass() const
   return gradient_requested_ && (!viscous_substeps_ || hydro_velocity_gradient_);
 }
 
+/// boundary particles take their velocity from the fluid's (owned), then every ghost its owner's
+void FixSPHGodunov::update_boundary_velocities(bool refresh)
+{
+  for (BoundaryVelocity *boundary : boundaries_)
+    boundary->set_boundary_velocity(full_neighbours(), refresh);
+  comm_stage_ = CommStage::Velocity;
+  comm->forward_comm(this, 3);
+}
+
 /* ----------------------------------------------------------------------
    one evaluation of the viscous styles for the integrator's stages: x, rho,
    h and the lists are those of the step's force evaluation; v changed
@@ -702,6 +715,7 @@ void FixSPHGodunov::evaluate_viscous_rates()
   const int nall = atom->nlocal + atom->nghost;
   comm_stage_ = CommStage::Velocity;
   comm->forward_comm(this, 3);
+  if (!boundaries_.empty()) update_boundary_velocities(false);
   if (gradient_requested_) {
     SPHGodunov::with_kernel(kernel_, domain->dimension, [&](auto kernel) {
       compute_gradients<decltype(kernel), true, false, false>(kernel);

@@ -75,7 +75,6 @@ class FixSPHGodunov : public Fix {
     ~StepLimiter() = default;
   };
 
-  /// the global stability scales of one force evaluation
   /// a neighbour list as the passes read it: LAMMPS's own, or one the hub trimmed from it
   struct NeighbourView {
     int inum;
@@ -83,6 +82,21 @@ class FixSPHGodunov : public Fix {
     const int *numneigh;
     int *const *firstneigh;
   };
+
+  /// a fix whose particles take their velocity from the fluid around them (fix
+  /// sph/godunov/block wall noslip); the hub calls it after the density pass and in every
+  /// viscous stage, with the fluid's v forwarded, and forwards v again after it
+  class BoundaryVelocity {
+   public:
+    /// full: the own-support list of the density pass; refresh: evaluate the prescribed
+    /// velocities anew (in the step's passes; the stages keep those of mid-step)
+    virtual void set_boundary_velocity(const NeighbourView &full, bool refresh) = 0;
+
+   protected:
+    ~BoundaryVelocity() = default;
+  };
+
+  /// the global stability scales of one force evaluation
 
   struct StabilityScales {
     double viscous;    // min h^2/nu of the viscous pair styles
@@ -233,6 +247,7 @@ class FixSPHGodunov : public Fix {
   PressureSource *pressure_source_;
   StepPlanner *planner_;
   std::vector<StepLimiter *> limiters_;
+  std::vector<BoundaryVelocity *> boundaries_;
   int nmax_, nmax_velocity_gradient_, nmax_density_gradient_, nmax_pressure_gradient_;
   int nmax_hydro_;
   CommStage comm_stage_;
@@ -281,6 +296,7 @@ class FixSPHGodunov : public Fix {
   void compute_gradients(const Kernel &);
   int gradient_comm_size() const;
   bool velocity_gradient_in_force_pass() const;
+  void update_boundary_velocities(bool refresh);
 };
 
 }    // namespace LAMMPS_NS

@@ -10,6 +10,9 @@
 #include "error.h"
 #include "input.h"
 #include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "sph_kernel.h"
 #include "update.h"
 #include "variable.h"
 
@@ -21,7 +24,8 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixSPHGodunovBlock::FixSPHGodunovBlock(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), frozen_density_(1), work_(nullptr), nmax_(0)
+    Fix(lmp, narg, arg), hub_(nullptr), frozen_density_(1), noslip_(false), boundary_groupbit_(0),
+    work_(nullptr), nmax_(0)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -36,6 +40,14 @@ FixSPHGodunovBlock::FixSPHGodunovBlock(LAMMPS *lmp, int narg, char **arg) :
       } else {
         c.value = utils::numeric(FLERR, value, false, lmp);
       }
+    } else if (key == "wall") {
+      if (value == "noslip")
+        noslip_ = true;
+      else if (value == "prescribed")
+        noslip_ = false;
+      else
+        error->all(FLERR, "Fix sph/godunov/block wall must be prescribed or noslip, not {}",
+                   value);
     } else if (key == "density") {
       if (value == "fixed")
         frozen_density_ = 1;
@@ -69,7 +81,10 @@ int FixSPHGodunovBlock::setmask()
 
 void FixSPHGodunovBlock::init()
 {
-  FixSPHGodunov::find(lmp, "Fix sph/godunov/block");
+  hub_ = FixSPHGodunov::find(lmp, "Fix sph/godunov/block");
+  boundary_groupbit_ = 0;
+  for (auto block : modify->get_fix_by_style("^sph/godunov/block$"))
+    boundary_groupbit_ |= block->groupbit;
 
   for (auto &c : velocity_) {
     if (c.variable.empty()) continue;
@@ -109,6 +124,9 @@ void FixSPHGodunovBlock::setup_pre_exchange()
 
 void FixSPHGodunovBlock::initial_integrate(int)
 {
+  // wall noslip: v holds the mirrored velocity; the block moves with the prescribed one at the
+  // step's start (`time` is already the step's end here)
+  if (noslip_) prescribe_velocity_at(-update->dt);
   double **x = atom->x;
   double **v = atom->v;
   int *mask = atom->mask;
@@ -136,6 +154,57 @@ void FixSPHGodunovBlock::prescribe_velocity_at(double offset)
   update->atime = now;
 }
 
+/* ----------------------------------------------------------------------
+   wall noslip (Adami, Hu & Adams 2012): v_i = 2 v_prescribed,i - v~_i with
+   v~_i = sum_fluid v_j W(r_ij, h_i) / sum_fluid W(r_ij, h_i), so that the
+   velocity interpolated across the wall takes the prescribed value at the
+   wall for any fluid flow (docs/theory.md section 7)
+------------------------------------------------------------------------- */
+
+void FixSPHGodunovBlock::set_boundary_velocity(const FixSPHGodunov::NeighbourView &full,
+                                               bool refresh)
+{
+  if (!noslip_) return;
+  if (refresh) prescribe_velocity();
+  SPHGodunov::with_kernel(hub_->kernel(), domain->dimension,
+                          [&](auto kernel) { mirror_fluid_velocity(kernel, full); });
+}
+
+template <class Kernel>
+void FixSPHGodunovBlock::mirror_fluid_velocity(const Kernel &kernel,
+                                               const FixSPHGodunov::NeighbourView &full)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  const int *mask = atom->mask;
+  const double *h = hub_->smoothing_length();
+  // the fluid's average from the velocities as they are, before any block particle changes
+  mirrored_.resize(3 * static_cast<size_t>(atom->nlocal));
+  for (int ii = 0; ii < full.inum; ++ii) {
+    const int i = full.ilist[ii];
+    if (!(mask[i] & groupbit)) continue;
+    double weight = 0.0, average[3] = {0.0, 0.0, 0.0};
+    const int *jlist = full.firstneigh[i];
+    for (int jj = 0; jj < full.numneigh[i]; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (mask[j] & boundary_groupbit_) continue;
+      double rsq = 0.0;
+      for (int b = 0; b < Kernel::dimension; ++b) rsq += (x[i][b] - x[j][b]) * (x[i][b] - x[j][b]);
+      const double w = kernel.value(rsq, h[i]);
+      weight += w;
+      for (int a = 0; a < 3; ++a) average[a] += w * v[j][a];
+    }
+    for (int a = 0; a < 3; ++a)
+      mirrored_[3 * i + a] = weight > 0.0 ? 2.0 * prescribed_[3 * i + a] - average[a] / weight
+                                         : prescribed_[3 * i + a];
+  }
+  for (int ii = 0; ii < full.inum; ++ii) {
+    const int i = full.ilist[ii];
+    if (mask[i] & groupbit)
+      for (int a = 0; a < 3; ++a) v[i][a] = mirrored_[3 * i + a];
+  }
+}
+
 void FixSPHGodunovBlock::prescribe_velocity()
 {
   const int nlocal = atom->nlocal;
@@ -158,4 +227,8 @@ void FixSPHGodunovBlock::prescribe_velocity()
         if (mask[i] & groupbit) v[i][a] = value;
     }
   }
+  if (!noslip_) return;
+  prescribed_.resize(3 * static_cast<size_t>(nlocal));
+  for (int i = 0; i < nlocal; i++)
+    for (int a = 0; a < 3; a++) prescribed_[3 * i + a] = v[i][a];
 }

@@ -15,11 +15,13 @@ FixStyle(sph/godunov/block,FixSPHGodunovBlock);
 #ifndef LMP_FIX_SPH_GODUNOV_BLOCK_H
 #define LMP_FIX_SPH_GODUNOV_BLOCK_H
 
-#include "fix.h"
+#include "fix_sph_godunov.h"
+
+#include <vector>
 
 namespace LAMMPS_NS {
 
-class FixSPHGodunovBlock : public Fix {
+class FixSPHGodunovBlock : public Fix, public FixSPHGodunov::BoundaryVelocity {
  public:
   FixSPHGodunovBlock(class LAMMPS *, int, char **);
   ~FixSPHGodunovBlock() override;
@@ -32,6 +34,7 @@ class FixSPHGodunovBlock : public Fix {
   /// the prescribed velocity at the current time plus offset (the stages of rkl2 take the
   /// blocks at the middle of the step)
   void prescribe_velocity_at(double offset);
+  void set_boundary_velocity(const FixSPHGodunov::NeighbourView &, bool refresh) override;
 
  private:
   enum class Source { Constant, EqualVariable, AtomVariable };
@@ -42,11 +45,18 @@ class FixSPHGodunovBlock : public Fix {
     int index = -1;
   };
   Component velocity_[3];
+  FixSPHGodunov *hub_;
   int frozen_density_;    // 1: the hub keeps the block's d_rho and d_h (density fixed)
+  bool noslip_;           // wall noslip: v = 2 v_prescribed - the fluid's kernel average
+  int boundary_groupbit_;    // the atoms of every block: not fluid
+  std::vector<double> prescribed_;    // wall noslip: the prescribed v of the owned atoms
+  std::vector<double> mirrored_;      // wall noslip: their new v, before any is set
   double *work_;
   int nmax_;
 
   void prescribe_velocity();
+  template <class Kernel> void mirror_fluid_velocity(const Kernel &,
+                                                     const FixSPHGodunov::NeighbourView &);
 };
 
 }    // namespace LAMMPS_NS
