@@ -44,6 +44,14 @@ SETTINGS = [
     ("single sum, rkl2 32, dtmax 0.002 t_nu, plain walls", "in.couette",
      {"viscous": "single-sum", "rkl2": 32, "cvisc": 0.5, "dtmax": 0.02, "walls": "plain"},
      [16, 23, 32, 45, 64, 90, 128]),
+    # and rigid walls whose particles mirror the fluid's velocity (fix sph/godunov/block wall
+    # noslip)
+    ("double sum corrected, rkl2 32, dtmax 0.002 t_nu, noslip walls", "in.couette",
+     {"gradient": "corrected", "rkl2": 32, "cvisc": 0.5, "dtmax": 0.02, "walls": "noslip"},
+     [16, 23, 32, 45, 64, 90, 128]),
+    ("single sum, rkl2 32, dtmax 0.002 t_nu, noslip walls", "in.couette",
+     {"viscous": "single-sum", "rkl2": 32, "cvisc": 0.5, "dtmax": 0.02, "walls": "noslip"},
+     [16, 23, 32, 45, 64, 90, 128, 181]),
     ("LAMMPS sph/taitwater/morris", "in.couette.lammps-sph", {}, [25, 50, 100, 200]),
 ]
 REFERENCE = {"rkl2": 2, "cvisc": 0.03125, "dtmax": 0}
