@@ -42,8 +42,9 @@ SLOTS = {
 }
 # the other pair pages take the place of the pair line
 PAIR_PAGES = ("pair_godunov_sph", "pair_sph_standard", "pair_sph_viscous_single_sum")
-ORDER = ["fix_sph_godunov", "pair_sph_viscous_double_sum", "fix_sph_godunov_block",
-         "fix_sph_godunov_integrate", "fix_sph_godunov_gravity"]
+# the integrator before the blocks, as rkl2 requires (its stages run before the blocks move)
+ORDER = ["fix_sph_godunov", "pair_sph_viscous_double_sum", "fix_sph_godunov_integrate",
+         "fix_sph_godunov_block", "fix_sph_godunov_gravity"]
 # a point mass needs a box that is not periodic in its plane (free surfaces: hcap)
 NON_PERIODIC = ("fix_sph_godunov_gravity",)
 
