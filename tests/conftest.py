@@ -148,3 +148,18 @@ def by_position(dump, row_spacing):
     rows = np.floor(dump["y"] / row_spacing).astype(int)   # rows sit at half-integer multiples
     order = np.lexsort((dump["x"], rows))
     return {key: values[order] for key, values in dump.items()}
+
+
+def couette_on_ranks(tmp_path, nprocs, variables, n=32, t=0.05):
+    """examples/couette/in.couette to t (units of t_nu) with these -var settings on 1 and on
+    nprocs ranks; returns the two fluid profiles, ordered by position."""
+    from sphgodunov.couette import profiles
+    couette = os.path.join(EXAMPLES, "couette", "in.couette")
+    settings = []
+    for key, value in {"n": n, "tend": t, "tout": t, **variables}.items():
+        settings += ["-var", key, str(value)]
+    run_on_ranks(lambda ranks: ["-in", couette, "-log", "none", "-nocite"] + settings +
+                 ["-var", "out", str(tmp_path / f"np{ranks}")], nprocs,
+                 cwd=os.path.dirname(couette))
+    return tuple(by_position(profiles(str(tmp_path / f"np{ranks}"))[t], 1.0 / n)
+                 for ranks in (1, nprocs))

@@ -7,7 +7,7 @@ import os
 import numpy as np
 import pytest
 
-from conftest import EXAMPLES, assert_same_columns, by_position, run_on_ranks
+from conftest import EXAMPLES, assert_same_columns, couette_on_ranks
 from lammps import lammps
 from sphgodunov.couette import l2_error, profiles
 
@@ -78,13 +78,7 @@ def test_couette_error_falls_with_resolution(tmp_path):
 def test_couette_is_independent_of_the_number_of_ranks(tmp_path, nprocs, hydro, nu):
     """The same profile on 1 and on 2 or 3 MPI ranks (the wheel's lmp under mpirun), viscosity
     only and with second-order GSPH (about 370 steps to 0.05 t_nu)."""
-    run_on_ranks(lambda ranks: ["-in", INPUT, "-log", "none", "-nocite", "-var", "n", "32",
-                                "-var", "nu", str(nu), "-var", "hydro", hydro, "-var", "tend",
-                                "0.05", "-var", "tout", "0.05", "-var", "out",
-                                str(tmp_path / f"np{ranks}")],
-                 nprocs, cwd=os.path.dirname(INPUT))
-    serial = by_position(profiles(str(tmp_path / "np1"))[0.05], 1.0 / 32)
-    parallel = by_position(profiles(str(tmp_path / f"np{nprocs}"))[0.05], 1.0 / 32)
+    serial, parallel = couette_on_ranks(tmp_path, nprocs, {"nu": nu, "hydro": hydro})
     # measured largest difference in rho 1.1e-15 (viscosity only) and 2.0e-15 (with GSPH; to 0.4
     # t_nu 3.1e-15, x 4.4e-16, v 9.8e-16) on 2 and 3 ranks. With GSPH the runs parted by 1e-12
     # at one step (115-155) and by 3.3e-9 at 0.05 t_nu while the kernel's gradient did not

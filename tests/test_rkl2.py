@@ -3,18 +3,14 @@
 (docs/theory.md section 6): the decay of a sine shear against the exact decay of the same
 spatial operator, conservation of momentum and total energy, rank independence."""
 
-import os
-
 import numpy as np
 import pytest
 from lammps import lammps
 
-from conftest import EXAMPLES, assert_same_columns, by_position, lattice_commands, per_atom, \
-    run_on_ranks
-from sphgodunov.couette import l2_error, profiles
+from conftest import assert_same_columns, couette_on_ranks, lattice_commands, per_atom
+from sphgodunov.couette import l2_error
 
 K = 2.0 * np.pi
-COUETTE = os.path.join(EXAMPLES, "couette", "in.couette")
 
 
 def sine_shear_decay(n, integrate_options, nu=0.1, efolds=0.3, style="double-sum"):
@@ -108,13 +104,8 @@ def test_rkl2_keeps_momentum_and_total_energy(pair):
 def test_rkl2_is_independent_of_the_number_of_ranks(tmp_path, nprocs, hydro):
     """The Couette example with rkl2 8 at cvisc 0.5 on 1 and on 2 or 3 ranks, viscosity only and
     with second-order GSPH, to 0.05 t_nu."""
-    run_on_ranks(lambda ranks: ["-in", COUETTE, "-log", "none", "-nocite", "-var", "n", "32",
-                                "-var", "nu", "0.1", "-var", "hydro", hydro, "-var", "rkl2", "8",
-                                "-var", "cvisc", "0.5", "-var", "tend", "0.05", "-var", "tout",
-                                "0.05", "-var", "out", str(tmp_path / f"np{ranks}")],
-                 nprocs, cwd=os.path.dirname(COUETTE))
-    serial = by_position(profiles(str(tmp_path / "np1"))[0.05], 1.0 / 32)
-    parallel = by_position(profiles(str(tmp_path / f"np{nprocs}"))[0.05], 1.0 / 32)
+    serial, parallel = couette_on_ranks(tmp_path, nprocs, {"nu": 0.1, "hydro": hydro,
+                                                          "rkl2": 8, "cvisc": 0.5})
     # measured largest difference on 2 and 3 ranks: 2.2e-16 in x, 8.8e-16 in v, 3.1e-15 in rho,
     # 5.2e-17 in h (viscosity only and with GSPH alike)
     assert_same_columns(serial, parallel, ("x", "y", "vx", "vy", "d_rho", "d_h"), 2e-14)

@@ -4,11 +4,10 @@ section 7), the start-up Couette flow between rigid walls, against eq. (26)."""
 
 import os
 
-import numpy as np
 import pytest
 from lammps import lammps
 
-from conftest import EXAMPLES, assert_same_columns, by_position, run_on_ranks
+from conftest import EXAMPLES, assert_same_columns, couette_on_ranks
 from sphgodunov.couette import l2_error, profiles
 
 INPUT = os.path.join(EXAMPLES, "couette", "in.couette")
@@ -46,13 +45,8 @@ def test_noslip_walls_hold_the_fluid_at_the_wall_velocity(tmp_path):
 def test_noslip_walls_are_independent_of_the_number_of_ranks(tmp_path, nprocs):
     """The mirrored wall velocities read fluid ghosts: the same profile on 1 and 2 or 3 ranks
     (the double sum, whose stress sum reads the walls' mirrored velocity gradient too)."""
-    run_on_ranks(lambda ranks: ["-in", INPUT, "-log", "none", "-nocite", "-var", "n", "32",
-                                "-var", "walls", "noslip", "-var", "gradient", "corrected",
-                                "-var", "rkl2", "8", "-var", "cvisc", "0.5", "-var", "tend",
-                                "0.05", "-var", "tout", "0.05", "-var", "out",
-                                str(tmp_path / f"np{ranks}")],
-                 nprocs, cwd=os.path.dirname(INPUT))
-    serial = by_position(profiles(str(tmp_path / "np1"))[0.05], 1.0 / 32)
-    parallel = by_position(profiles(str(tmp_path / f"np{nprocs}"))[0.05], 1.0 / 32)
+    serial, parallel = couette_on_ranks(tmp_path, nprocs, {"walls": "noslip",
+                                                          "gradient": "corrected", "rkl2": 8,
+                                                          "cvisc": 0.5})
     # measured on 3 ranks: 2.2e-16 in x, 7.1e-16 in v, 3.1e-15 in rho
     assert_same_columns(serial, parallel, ("x", "y", "vx", "vy", "d_rho", "d_h"), 2e-14)
