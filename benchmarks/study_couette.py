@@ -52,6 +52,14 @@ SETTINGS = [
     ("single sum, rkl2 32, dtmax 0.002 t_nu, noslip walls", "in.couette",
      {"viscous": "single-sum", "rkl2": 32, "cvisc": 0.5, "dtmax": 0.02, "walls": "noslip"},
      [16, 23, 32, 45, 64, 90, 128, 181]),
+    # the cubic spline (support 2 h: 0.44 times the pairs of the Gaussian's 3 h)
+    ("single sum, spline, rkl2 32, dtmax 0.002 t_nu", "in.couette",
+     {"viscous": "single-sum", "kernel": "spline", "rkl2": 32, "cvisc": 0.5, "dtmax": 0.02},
+     [16, 23, 32, 45, 64, 90, 128, 181]),
+    ("single sum, spline, rkl2 32, dtmax 0.002 t_nu, noslip walls", "in.couette",
+     {"viscous": "single-sum", "kernel": "spline", "rkl2": 32, "cvisc": 0.5, "dtmax": 0.02,
+      "walls": "noslip"},
+     [16, 23, 32, 45, 64, 90, 128, 181]),
     ("LAMMPS sph/taitwater/morris", "in.couette.lammps-sph", {}, [25, 50, 100, 200]),
 ]
 REFERENCE = {"rkl2": 2, "cvisc": 0.03125, "dtmax": 0}

@@ -162,6 +162,14 @@ class FixSPHGodunov : public Fix {
   {
     return atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
   }
+  /// particle_mass() for the pair loops: a local copy keeps the three pointers in registers,
+  /// where the loop's stores to f would make the compiler load them again for every pair
+  struct ParticleMasses {
+    const double *rmass, *mass;
+    const int *type;
+    double operator()(int i) const { return rmass ? rmass[i] : mass[type[i]]; }
+  };
+  ParticleMasses particle_masses() const { return {atom->rmass, atom->mass, atom->type}; }
   /// false when an isothermal equation of state makes u meaningless: the integrator keeps it
   bool evolves_internal_energy() const
   {

@@ -181,22 +181,26 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
   const double half_dt = 0.5 * hub_->centring_timestep();
   const bool cubic = volume_ == VolumeInterpolation::Cubic;
   const int *type = atom->type;
+  const auto particle_mass = hub_->particle_masses();
   double signal_scale = std::numeric_limits<double>::infinity();
 
   const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
-    const double mi = hub_->particle_mass(i);
+    const double mi = particle_mass(i);
     double force_i[3] = {0.0, 0.0, 0.0};
     double energy_rate_i = 0.0;
 
     const int nneigh = kernel_gradients_of_neighbours<Kernel>(i, s, h);
+    const int *index = work_index_.data();
+    const double *factor_i = work_fi_.data(), *factor_j = work_fj_.data();
+    const double *separation = work_del_.data(), *distance_squared = work_rsq_.data();
     for (int k = 0; k < nneigh; k++) {
-      const double fi = work_fi_[k], fj = work_fj_[k];
+      const double fi = factor_i[k], fj = factor_j[k];
       if (fi == 0.0 && fj == 0.0) continue;
-      const int j = work_index_[k];
-      const double *del = &work_del_[3 * k];
-      const double r = std::sqrt(work_rsq_[k]);
+      const int j = index[k];
+      const double *del = &separation[3 * k];
+      const double r = std::sqrt(distance_squared[k]);
       if (r <= COINCIDENT_FRACTION * std::min(h[i], h[j])) {
         counts_[COINCIDENT] += 1.0;
         continue;
@@ -283,7 +287,7 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
       const auto vol = SPHGodunov::pair_volumes(volume_, rho[i], rho[j], r, h[i], h[j],
                                                 slope_rho_i, slope_rho_j);
       const double bracket = vol.at_hi * fi + vol.at_hj * fj;
-      const double mj = hub_->particle_mass(j);
+      const double mj = particle_mass(j);
       const double fpair = mi * mj * pstar * bracket;    // f_i = - fpair (x_i - x_j)
       for (int b = 0; b < DIM; b++) force_i[b] -= fpair * del[b];
       const double work = pstar * ustar * bracket * r;    // v*_ij . bracket P*

@@ -45,11 +45,6 @@ class PairSPHBase : public Pair, public FixSPHGodunov::Client {
   std::vector<int> work_index_;
   std::vector<double> work_rsq_, work_h_, work_fi_, work_fj_, work_del_;
 
-  /// The neighbours j of atom i in the half list inside the kernel support of s h_i or s h_j,
-  /// in work_index_, with x_i - x_j in work_del_[3k..3k+2], their squared distances in
-  /// work_rsq_ and the kernel gradient
-  /// factors F(r, s h_i), F(r, s h_j) (grad_i W = F (x_i - x_j)) in work_fi_, work_fj_, all
-  /// of a batch at once; returns their number.
   /// the half list of the pair terms: LAMMPS's, or the hub's trimmed one with lists support
   FixSPHGodunov::NeighbourView neighbour_pairs() const
   {
@@ -57,7 +52,13 @@ class PairSPHBase : public Pair, public FixSPHGodunov::Client {
     return {list->inum, list->ilist, list->numneigh, list->firstneigh};
   }
 
-  template <class Kernel> int kernel_gradients_of_neighbours(int i, double s, const double *h)
+  /// The neighbours j of atom i in the half list inside the kernel support of s h_i or s h_j,
+  /// in work_index_, with x_i - x_j in work_del_[3k..3k+2] (unless SEPARATIONS is false, for
+  /// a style that needs none), their squared distances in work_rsq_ and the kernel gradient
+  /// factors F(r, s h_i), F(r, s h_j) (grad_i W = F (x_i - x_j)) in work_fi_, work_fj_, all
+  /// of a batch at once; returns their number.
+  template <class Kernel, bool SEPARATIONS = true>
+  int kernel_gradients_of_neighbours(int i, double s, const double *h)
   {
     double **x = atom->x;
     const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
@@ -72,15 +73,16 @@ class PairSPHBase : public Pair, public FixSPHGodunov::Client {
     int n = 0;
     for (int jj = 0; jj < jnum; ++jj) {
       const int j = jlist[jj] & NEIGHMASK;
-      double *del = &work_del_[3 * n];
+      double del[3] = {0.0, 0.0, 0.0};
       double rsq = 0.0;
-      for (int b = 0; b < 3; ++b) del[b] = 0.0;
       for (int b = 0; b < Kernel::dimension; ++b) {
         del[b] = x[i][b] - x[j][b];
         rsq += del[b] * del[b];
       }
       const double hmax = reach * std::max(h[i], h[j]);
       if (rsq >= hmax * hmax) continue;
+      if constexpr (SEPARATIONS)
+        for (int b = 0; b < 3; ++b) work_del_[3 * n + b] = del[b];
       work_index_[n] = j;
       work_rsq_[n] = rsq;
       work_h_[n++] = s * h[j];

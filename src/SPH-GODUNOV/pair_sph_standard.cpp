@@ -74,23 +74,27 @@ template <class Kernel, bool ENERGY> void PairSPHStandard::add_hydro_forces(cons
   const double *p = hub_->pressure();
   const double *c = hub_->sound_speed();
   double *dedt = hub_->energy_rate();
+  const auto particle_mass = hub_->particle_masses();
   double signal_scale = std::numeric_limits<double>::infinity();
 
   const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
-    const double mi = hub_->particle_mass(i);
+    const double mi = particle_mass(i);
     const double pi_rho2 = p[i] / (rho[i] * rho[i]);
     double force_i[3] = {0.0, 0.0, 0.0};
     double energy_rate_i = 0.0;
 
     const int nneigh = kernel_gradients_of_neighbours<Kernel>(i, 1.0, h);
+    const int *index = work_index_.data();
+    const double *factor_i = work_fi_.data(), *factor_j = work_fj_.data();
+    const double *separation = work_del_.data(), *distance_squared = work_rsq_.data();
     for (int k = 0; k < nneigh; k++) {
-      const double grad = 0.5 * (work_fi_[k] + work_fj_[k]);
+      const double grad = 0.5 * (factor_i[k] + factor_j[k]);
       if (grad == 0.0) continue;
-      const int j = work_index_[k];
-      const double rsq = work_rsq_[k];
-      const double *del = &work_del_[3 * k];
+      const int j = index[k];
+      const double rsq = distance_squared[k];
+      const double *del = &separation[3 * k];
       double vdotr = 0.0;
       for (int b = 0; b < DIM; b++) vdotr += (v[i][b] - v[j][b]) * del[b];
       const double pj_rho2 = p[j] / (rho[j] * rho[j]);
@@ -101,7 +105,7 @@ template <class Kernel, bool ENERGY> void PairSPHStandard::add_hydro_forces(cons
         mu = hbar * vdotr / (rsq + 0.01 * hbar * hbar);
         viscosity = (-alpha_ * cbar * mu + beta_ * mu * mu) / (0.5 * (rho[i] + rho[j]));
       }
-      const double mj = hub_->particle_mass(j);
+      const double mj = particle_mass(j);
       const double fpair = mi * mj * (pi_rho2 + pj_rho2 + viscosity) * grad;
       double work = 0.0;    // (P_i v_j/rho_i^2 + P_j v_i/rho_j^2 + Pi vbar) . grad W
       for (int b = 0; b < DIM; b++) {

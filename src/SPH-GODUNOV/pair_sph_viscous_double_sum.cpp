@@ -161,24 +161,28 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
   double *dedt = hub_->energy_rate();
   const double s = hub_->mutual_smoothing_factor();
   const double double_sum_share = 1.0 - zigzag_;
+  const auto particle_mass = hub_->particle_masses();
 
   const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
     const double *sigma_i = sigma_[i];
-    const double mi = hub_->particle_mass(i);
+    const double mi = particle_mass(i);
     double force_i[3] = {0.0, 0.0, 0.0};
     double energy_rate_i = 0.0;
 
     const int nneigh = kernel_gradients_of_neighbours<Kernel>(i, s, h);
+    const int *index = work_index_.data();
+    const double *factor_i = work_fi_.data(), *factor_j = work_fj_.data();
+    const double *separation = work_del_.data(), *distance_squared = work_rsq_.data();
     for (int k = 0; k < nneigh; k++) {
-      const double fi = work_fi_[k], fj = work_fj_[k];
+      const double fi = factor_i[k], fj = factor_j[k];
       if (fi == 0.0 && fj == 0.0) continue;
-      const int j = work_index_[k];
-      const double *del = &work_del_[3 * k];
+      const int j = index[k];
+      const double *del = &separation[3 * k];
 
       const auto vol =
-          SPHGodunov::pair_volumes(volume_, rho[i], rho[j], std::sqrt(work_rsq_[k]), h[i], h[j]);
+          SPHGodunov::pair_volumes(volume_, rho[i], rho[j], std::sqrt(distance_squared[k]), h[i], h[j]);
       const auto eta = pair_viscosity(i, j);
       const double ci = eta.at_i * vol.at_hi * fi;
       const double cj = eta.at_j * vol.at_hj * fj;
@@ -187,7 +191,7 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
           BLEND ? zigzag_ * SPHGodunov::single_sum_coefficient(eta.at_i, eta.at_j, rho[i], rho[j], fi, fj)
                 : 0.0;
       const double *sigma_j = sigma_[j];
-      const double mj = hub_->particle_mass(j);
+      const double mj = particle_mass(j);
       double bracket[3], vstar_dot = 0.0;
       for (int a = 0; a < DIM; a++) {
         double si = 0.0, sj = 0.0;

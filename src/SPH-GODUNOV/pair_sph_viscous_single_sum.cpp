@@ -66,22 +66,25 @@ template <class Kernel> void PairSPHViscousSingleSum::add_viscous_forces(const K
   const double *h = hub_->smoothing_length();
   double *dedt = hub_->energy_rate();
   const double s = hub_->mutual_smoothing_factor();
+  const auto particle_mass = hub_->particle_masses();
 
   const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
-    const double mi = hub_->particle_mass(i);
+    const double mi = particle_mass(i);
     double force_i[3] = {0.0, 0.0, 0.0};
     double energy_rate_i = 0.0;
 
-    const int nneigh = kernel_gradients_of_neighbours<Kernel>(i, s, h);
+    const int nneigh = kernel_gradients_of_neighbours<Kernel, false>(i, s, h);
+    const int *index = work_index_.data();
+    const double *fi = work_fi_.data(), *fj = work_fj_.data();
     for (int k = 0; k < nneigh; k++) {
-      const int j = work_index_[k];
+      const int j = index[k];
       const auto eta = pair_viscosity(i, j);
-      const double coefficient = SPHGodunov::single_sum_coefficient(
-          eta.at_i, eta.at_j, rho[i], rho[j], work_fi_[k], work_fj_[k]);
+      const double coefficient =
+          SPHGodunov::single_sum_coefficient(eta.at_i, eta.at_j, rho[i], rho[j], fi[k], fj[k]);
       if (coefficient == 0.0) continue;
-      const double mj = hub_->particle_mass(j);
+      const double mj = particle_mass(j);
       double term[3], vstar_dot = 0.0;
       for (int a = 0; a < DIM; a++) {
         term[a] = coefficient * (v[i][a] - v[j][a]);

@@ -101,10 +101,10 @@ template <int DIM> struct GaussianKernel {
     for (int k = 0; k < n; ++k) f[k] = rsq[k] / (h[k] * h[k]);
     exp_negative_in_place(f, n);
     for (int k = 0; k < n; ++k) {
-      const double inv_h2 = 1.0 / (h[k] * h[k]);
-      f[k] = rsq[k] * inv_h2 < support * support
-          ? -2.0 * inv_h2 * norm * inverse_power(h[k], DIM) * (f[k] - edge)
-          : 0.0;
+      const double inv_h = 1.0 / h[k], inv_h2 = inv_h * inv_h;    // one division per neighbour
+      const double inv_hd = DIM == 1 ? inv_h : (DIM == 2 ? inv_h2 : inv_h2 * inv_h);
+      f[k] = rsq[k] * inv_h2 < support * support ? -2.0 * inv_h2 * norm * inv_hd * (f[k] - edge)
+                                                 : 0.0;
     }
   }
 };
