@@ -120,7 +120,8 @@ endif()
 # ---- unit tests of the physics headers (no LAMMPS needed) ------------------------
 option(SPHGODUNOV_UNIT_TESTS "build the unit tests of the physics headers" OFF)
 if(SPHGODUNOV_UNIT_TESTS)
-  add_executable(test_physics_headers tests/unit/test_physics_headers.cpp)
+  add_executable(test_physics_headers tests/unit/test_physics_headers.cpp
+                 src/SPH-GODUNOV/sph_exp_batch.cpp)
   target_include_directories(test_physics_headers PRIVATE src/SPH-GODUNOV)
   target_link_libraries(test_physics_headers PRIVATE Eigen3::Eigen)
   enable_testing()

@@ -1,7 +1,7 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """The CMake routes of README.md: the plugin built with plain CMake in the environment of the
-wheel loads into the wheel's own binary with `plugin load` and runs; -DLAMMPS_DIR pointing at
-the wheel's CMake config configures too."""
+wheel (with the C++ unit tests, which pass) loads into the wheel's own binary with `plugin load`
+and runs; -DLAMMPS_DIR pointing at the wheel's CMake config configures too."""
 
 import os
 import shutil
@@ -35,8 +35,12 @@ def cmake(*args, cwd=None):
 @pytest.mark.skipif(shutil.which("cmake") is None, reason="needs cmake")
 def test_plain_cmake_build_loads_into_the_wheel(tmp_path):
     build = tmp_path / "build"
-    cmake("-S", REPO, "-B", str(build))
+    cmake("-S", REPO, "-B", str(build), "-DSPHGODUNOV_UNIT_TESTS=ON")
     cmake("--build", str(build), "-j", "2")
+    # the unit tests link the batch exp of the kernels (sph_exp_batch.cpp) as the plugin does
+    units = subprocess.run([str(build / "test_physics_headers")], capture_output=True, text=True,
+                           timeout=600)
+    assert units.returncode == 0 and " 0 failed" in units.stdout, units.stdout[-3000:]
     plugin = build / "sphgodunovplugin.so"
     script = tmp_path / "in.load"
     script.write_text(f"plugin load {plugin}\n" + lattice_commands(8) +
