@@ -115,3 +115,45 @@ def test_rkl2_is_independent_of_the_number_of_ranks(tmp_path, nprocs, hydro):
     # step's start through the stages instead of taking it at mid-step (docs/theory.md
     # section 6)
     assert l2_error(serial, 0.05, 0.1) < (3.8e-3 if hydro == "no" else 2.2e-3)
+
+
+def shaken_flow(neighbour_commands, style):
+    """x and v, ordered by atom ID, after 10 steps of GSPH with a viscous style under rkl2 on a
+    disordered periodic lattice, with these neighbour settings."""
+    instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    try:
+        instance.commands_string(lattice_commands(24, margin=1.1) + f"""
+            {neighbour_commands}
+            displace_atoms all random 0.003 0.003 0 71 units box
+            variable vx atom 0.3*sin(2*PI*y)+normal(0,0.05,4928)
+            variable vy atom normal(0,0.05,8271)
+            velocity all set v_vx v_vy NULL units box
+            set group all d_u 2.0
+            pair_style hybrid/overlay godunov/sph order 2 sph/viscous/{style}
+            pair_coeff * * godunov/sph 1.4
+            pair_coeff * * sph/viscous/{style} 0.05
+            fix integrate all sph/godunov/integrate cvisc 0.5 rkl2 6
+            run 10
+        """)
+        order = np.argsort(per_atom(instance, "id"))
+        x, v = per_atom(instance, "x")[order], per_atom(instance, "v")[order]
+    finally:
+        instance.close()
+    return x, v
+
+
+@pytest.mark.parametrize("style", ["single-sum", "double-sum"])
+def test_rkl2_stages_follow_rebuilt_and_resorted_lists(style):
+    # The viscous styles keep each pair's kernel factors from a step's first stage to its
+    # last (x, h and the lists are those of one density pass). Lists rebuilt and atoms
+    # re-sorted (local indices permuted) at every step must give what lists rebuilt only when
+    # the skin asks give, to round-off: factors kept past their density pass would differ by
+    # the particles' motion (about 0.06 dx per step here) or point at other atoms. Measured
+    # largest difference 1.1e-16 in x and 1.7e-16 (single sum) and 2.4e-16 (double sum) in v,
+    # the sums' order changing with the sort; with the factors of the first step kept for all
+    # (a deliberately broken build) 2.0e-3 in x and 7.6e-2 in v. Threshold 1e-14.
+    x_rare, v_rare = shaken_flow("", style)
+    x_every, v_every = shaken_flow("neigh_modify every 1 delay 0 check no\n"
+                                      "atom_modify sort 1 0.0", style)
+    assert np.abs(x_every - x_rare).max() < 1e-14
+    assert np.abs(v_every - v_rare).max() < 1e-14

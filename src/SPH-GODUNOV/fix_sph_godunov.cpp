@@ -51,7 +51,8 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     density_gradient_requested_(false), pressure_gradient_requested_(false),
     time_centring_requested_(false), gradient_form_(GradientForm::Symmetric),
     requester_viscous_(false), hydro_velocity_gradient_(false), viscous_substeps_(false),
-    in_viscous_stage_(false), stage_force_(nullptr), stage_energy_rate_(nullptr), nmax_stage_(0),
+    in_viscous_stage_(false), density_passes_(0), stage_force_(nullptr),
+    stage_energy_rate_(nullptr), nmax_stage_(0),
     pressure_source_(nullptr), planner_(nullptr), nmax_(0), nmax_velocity_gradient_(0),
     nmax_density_gradient_(0), nmax_pressure_gradient_(0), nmax_hydro_(0),
     comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), viscous_scale_local_(0.0),
@@ -591,6 +592,7 @@ void FixSPHGodunov::pre_force(int)
   const int nall = atom->nlocal + atom->nghost;
 
   SPHGodunov::with_kernel(kernel_, dim, [&](auto kernel) { compute_density(kernel); });
+  ++density_passes_;
   if (support_lists_) request_rebuild_if_outgrown();
   comm_stage_ = CommStage::DensityAndSmoothing;
   comm->forward_comm(this, pressure_source_ ? 3 : 2);

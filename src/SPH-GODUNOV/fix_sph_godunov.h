@@ -216,6 +216,12 @@ class FixSPHGodunov : public Fix {
   /// v, the velocity gradient when asked for (forwarded), the viscous pair styles, reverse
   /// comm; the results (owned atoms) in viscous_stage_force() and viscous_stage_energy_rate()
   void evaluate_viscous_rates();
+  /// true while evaluate_viscous_rates() runs the viscous styles
+  bool in_viscous_stage() const { return in_viscous_stage_; }
+  /// the number of density passes so far: x, h, rho and the lists stay the same between
+  /// two of them (the rkl2 stages run between them), so a value kept with this count is valid
+  /// while the count is unchanged
+  bigint density_passes() const { return density_passes_; }
   double **viscous_stage_force() const { return stage_force_; }
   const double *viscous_stage_energy_rate() const { return stage_energy_rate_; }
 
@@ -248,6 +254,7 @@ class FixSPHGodunov : public Fix {
   bool hydro_velocity_gradient_;    // a style other than the viscous ones reads G
   bool viscous_substeps_;      // the integrator substeps the viscous styles
   bool in_viscous_stage_;      // inside evaluate_viscous_rates
+  bigint density_passes_;      // density passes so far (density_passes())
   std::vector<class Pair *> viscous_styles_;    // the viscous pair styles in force
   double **stage_force_;       // forces and de/dt of the viscous stages (owned + ghost)
   double *stage_energy_rate_;

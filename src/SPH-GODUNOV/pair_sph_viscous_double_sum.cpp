@@ -163,6 +163,8 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
   const double double_sum_share = 1.0 - zigzag_;
   const auto particle_mass = hub_->particle_masses();
 
+  double **x = atom->x;
+  prepare_supported_pairs<Kernel>(s, h);
   const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
@@ -171,18 +173,19 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
     double force_i[3] = {0.0, 0.0, 0.0};
     double energy_rate_i = 0.0;
 
-    const int nneigh = kernel_gradients_of_neighbours<Kernel>(i, s, h);
-    const int *index = work_index_.data();
-    const double *factor_i = work_fi_.data(), *factor_j = work_fj_.data();
-    const double *separation = work_del_.data(), *distance_squared = work_rsq_.data();
-    for (int k = 0; k < nneigh; k++) {
-      const double fi = factor_i[k], fj = factor_j[k];
+    const SupportedPairs supported = supported_pairs<Kernel>(ii, i, s, h);
+    for (int k = 0; k < supported.n; k++) {
+      const double fi = supported.fi[k], fj = supported.fj[k];
       if (fi == 0.0 && fj == 0.0) continue;
-      const int j = index[k];
-      const double *del = &separation[3 * k];
+      const int j = supported.index[k];
+      double del[3] = {0.0, 0.0, 0.0}, rsq = 0.0;
+      for (int b = 0; b < DIM; b++) {
+        del[b] = x[i][b] - x[j][b];
+        rsq += del[b] * del[b];
+      }
 
       const auto vol =
-          SPHGodunov::pair_volumes(volume_, rho[i], rho[j], std::sqrt(distance_squared[k]), h[i], h[j]);
+          SPHGodunov::pair_volumes(volume_, rho[i], rho[j], std::sqrt(rsq), h[i], h[j]);
       const auto eta = pair_viscosity(i, j);
       const double ci = eta.at_i * vol.at_hi * fi;
       const double cj = eta.at_j * vol.at_hj * fj;

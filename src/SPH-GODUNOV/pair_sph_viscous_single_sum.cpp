@@ -68,6 +68,7 @@ template <class Kernel> void PairSPHViscousSingleSum::add_viscous_forces(const K
   const double s = hub_->mutual_smoothing_factor();
   const auto particle_mass = hub_->particle_masses();
 
+  prepare_supported_pairs<Kernel>(s, h);
   const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
@@ -75,11 +76,10 @@ template <class Kernel> void PairSPHViscousSingleSum::add_viscous_forces(const K
     double force_i[3] = {0.0, 0.0, 0.0};
     double energy_rate_i = 0.0;
 
-    const int nneigh = kernel_gradients_of_neighbours<Kernel, false>(i, s, h);
-    const int *index = work_index_.data();
-    const double *fi = work_fi_.data(), *fj = work_fj_.data();
-    for (int k = 0; k < nneigh; k++) {
-      const int j = index[k];
+    const SupportedPairs supported = supported_pairs<Kernel>(ii, i, s, h);
+    const double *fi = supported.fi, *fj = supported.fj;
+    for (int k = 0; k < supported.n; k++) {
+      const int j = supported.index[k];
       const auto eta = pair_viscosity(i, j);
       const double coefficient =
           SPHGodunov::single_sum_coefficient(eta.at_i, eta.at_j, rho[i], rho[j], fi[k], fj[k]);
