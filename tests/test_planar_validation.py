@@ -10,7 +10,7 @@ import os
 import numpy as np
 import pytest
 
-from conftest import EXAMPLES, assert_same_columns, by_position, run_on_ranks
+from conftest import EXAMPLES, assert_same_columns, by_position, run_lmp, run_on_ranks
 from lammps import lammps
 from sphgodunov.analytic import counter_moving_velocity, two_layer_time, two_layer_velocity
 from sphgodunov.couette import profiles
@@ -91,6 +91,15 @@ def test_two_layers_contrast_5_with_hydrodynamics(tmp_path):
     error = two_layer_max_error(result[0.15], 0.15, 0.5, 0.1)
     assert error < 1.86e-2
     assert np.abs(result[0.15]["d_rho"] - 1.0).max() < 3.6e-4
+
+
+def test_two_layers_refuse_an_odd_resolution(tmp_path):
+    # for odd n a lattice row lies on y = +-0.5 and would be made twice (fluid and block); the
+    # example stops with a message naming n instead of failing later on the doubled row
+    result = run_lmp(["-in", TWO_LAYERS, "-log", "none", "-nocite", "-var", "n", "23",
+                      "-var", "out", str(tmp_path)], cwd=os.path.dirname(TWO_LAYERS))
+    assert "ERROR: in.two_layers: n 23 must be even" in result.stdout
+    assert "Loop time" not in result.stdout
 
 
 # Given the counter-moving plates of Fig. 3 at Re = 100 (nu = 1e-3), viscosity only, with the
