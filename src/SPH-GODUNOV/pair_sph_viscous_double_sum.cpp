@@ -162,8 +162,8 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
   const double s = hub_->mutual_smoothing_factor();
   const double double_sum_share = 1.0 - zigzag_;
   const auto particle_mass = hub_->particle_masses();
-
   double **x = atom->x;
+
   prepare_supported_pairs<Kernel>(s, h);
   const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
   for (int ii = 0; ii < pairs.inum; ii++) {
