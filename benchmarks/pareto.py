@@ -87,6 +87,15 @@ def lmp(arguments, cwd, ranks=1):
     return subprocess.run(cmd, capture_output=True, text=True, check=True, cwd=cwd).stdout
 
 
+def run_example(folder, input_file, variables, out):
+    """lmp's output of an example input run in its folder, its output folder -var out set to
+    out and the other -var NAME VALUE pairs from variables."""
+    arguments = ["-in", input_file, "-log", "none", "-nocite", "-var", "out", out]
+    for key, value in variables.items():
+        arguments += ["-var", key, str(value)]
+    return lmp(arguments, folder)
+
+
 def loop_totals(text):
     """Loop seconds (all runs of the input), atoms, steps."""
     loops = LOOP.findall(text)

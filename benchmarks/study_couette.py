@@ -15,12 +15,11 @@ usage: python benchmarks/study_couette.py [--repeat 3] [--quick] [--out DIR]
 import argparse
 import json
 import os
-import sys
 import tempfile
 
 import numpy as np
 
-from pareto import REPO, lmp, loop_totals, pareto_plot, ratio_table, timed
+from pareto import REPO, loop_totals, pareto_plot, ratio_table, run_example, timed
 from sphgodunov.couette import l2_error, profiles
 
 COUETTE = os.path.join(REPO, "examples", "couette")
@@ -67,14 +66,12 @@ REFERENCE = {"rkl2": 2, "cvisc": 0.03125, "dtmax": 0}
 
 def run(input_file, n, variables):
     """Loop seconds, atoms, steps and the fluid profile at T_OUT of one run."""
+    settings = {"n": n, "nu": NU, "tout": T_OUT}
+    if input_file == "in.couette":
+        settings["tend"] = T_OUT
     with tempfile.TemporaryDirectory() as out:
-        arguments = ["-in", input_file, "-log", "none", "-nocite", "-var", "n", str(n),
-                     "-var", "nu", str(NU), "-var", "tout", str(T_OUT), "-var", "out", out]
-        if input_file == "in.couette":
-            arguments += ["-var", "tend", str(T_OUT)]
-        for key, value in variables.items():
-            arguments += ["-var", key, str(value)]
-        seconds, atoms, steps = loop_totals(lmp(arguments, COUETTE))
+        seconds, atoms, steps = loop_totals(run_example(COUETTE, input_file,
+                                                        {**settings, **variables}, out))
         profile = profiles(out)[T_OUT]
     return seconds, atoms, steps, profile
 

@@ -12,7 +12,7 @@ import argparse
 import os
 import tempfile
 
-from pareto import LOOP, REPO, lmp, report, study_rows
+from pareto import LOOP, REPO, report, run_example, study_rows
 from sphgodunov.couette import read_dump
 from sphgodunov.shocktube import from_lammps_sph, l1_errors
 
@@ -32,14 +32,9 @@ SETTINGS = {
 def run(name, n):
     """Seconds of the loop to t = 0.15; atoms, steps and the L1 errors."""
     input_file, scheme, variables = SETTINGS[name]
+    settings = {"n": n, **({"scheme": scheme} if scheme else {}), **variables}
     with tempfile.TemporaryDirectory() as out:
-        arguments = ["-in", input_file, "-log", "none", "-nocite", "-var", "n", str(n),
-                     "-var", "out", out]
-        if scheme:
-            arguments += ["-var", "scheme", scheme]
-        for key, value in variables.items():
-            arguments += ["-var", key, str(value)]
-        text = lmp(arguments, SOD)
+        text = run_example(SOD, input_file, settings, out)
         name = f"sod_{scheme}_{n}.dump" if scheme else f"sod_lammps-sph_{n}.dump"
         dump = read_dump(os.path.join(out, name))
     if not scheme:

@@ -18,7 +18,7 @@ import tempfile
 
 import numpy as np
 
-from pareto import REPO, lmp, loop_totals, report, study_rows
+from pareto import REPO, loop_totals, report, run_example, study_rows
 from sphgodunov.analytic import two_layer_velocity
 from sphgodunov.couette import profiles
 
@@ -42,10 +42,8 @@ def run(name, n):
     variables = {"n": n, "nu_upper": NU_UPPER, "nu_lower": NU_LOWER, "tend": T_OUT,
                  **SETTINGS[name][0]}
     with tempfile.TemporaryDirectory() as out:
-        arguments = ["-in", "in.two_layers", "-log", "none", "-nocite", "-var", "out", out]
-        for key, value in variables.items():
-            arguments += ["-var", key, str(value)]
-        seconds, atoms, steps = loop_totals(lmp(arguments, TWO_LAYERS))
+        seconds, atoms, steps = loop_totals(run_example(TWO_LAYERS, "in.two_layers", variables,
+                                                        out))
         profile = profiles(out)[T_OUT]
     error = profile["vx"] - two_layer_velocity(profile["y"], T_OUT * T_NU, NU_UPPER, NU_LOWER,
                                                v0=V0)

@@ -7,12 +7,12 @@ import os
 
 import numpy as np
 
-from conftest import EXAMPLES, per_atom, ring_commands, run_lmp
+from conftest import EXAMPLES, per_atom, ring_commands
 from lammps import lammps
 from sphgodunov.analytic import (alpha_viscosity, ring_surface_density, ring_time,
                                  steady_disc_radial_velocity, steady_disc_surface_density,
                                  tapered_steady_disc_surface_density)
-from sphgodunov.disc import alpha_disc, write_data
+from sphgodunov.disc import alpha_disc
 from sphgodunov.thin_disc import azimuthal_acceleration, evolve
 
 INPUT = os.path.join(EXAMPLES, "alpha_disc", "in.alpha_disc")

@@ -4,7 +4,6 @@ page's own line in a small complete set-up, which then runs a few steps."""
 
 import glob
 import os
-import re
 
 import numpy as np
 import pytest

@@ -5,7 +5,7 @@ clock under a varying timestep, restart and continue, 3D."""
 import numpy as np
 import pytest
 
-from conftest import energy_rate, per_atom, periodic_lattice
+from conftest import per_atom, periodic_lattice
 from lammps import lammps
 
 

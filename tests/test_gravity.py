@@ -3,7 +3,6 @@
 in dt), the step limit of the acceleration, the accretion radius and its tallies (mass, angular
 momentum and energy balance, restart, MPI), and the isolated particle that hcap allows."""
 
-import os
 
 import numpy as np
 import pytest

@@ -7,13 +7,11 @@ same run on 2 ranks (docs/disc.md)."""
 import os
 
 import numpy as np
-import pytest
 
 from conftest import EXAMPLES, per_atom, ring_commands, run_lmp
 from lammps import lammps
 from sphgodunov.analytic import ring_radial_velocity, ring_surface_density
 from sphgodunov.axisymmetric import numbers, spread_ring
-from sphgodunov.couette import read_dump
 from sphgodunov.disc import create_atoms, viscous_ring, write_data
 from sphgodunov.ring import score, snapshots
 

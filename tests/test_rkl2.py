@@ -52,6 +52,18 @@ def test_rkl2_decays_a_sine_shear_as_the_operator_does(style):
     assert (explicit_steps, fine_steps, coarse_steps, stages) == (63, 14, 7, 4)
 
 
+def disordered_flow(shear, noise, neighbour_commands=""):
+    """The 24 x 24 periodic lattice displaced at random, with v_x = shear sin(2 pi y) and
+    random velocities of spread noise."""
+    return lattice_commands(24, margin=1.1) + f"""
+        {neighbour_commands}
+        displace_atoms all random 0.003 0.003 0 71 units box
+        variable vx atom {shear}*sin(2*PI*y)+normal(0,{noise},4928)
+        variable vy atom normal(0,{noise},8271)
+        velocity all set v_vx v_vy NULL units box
+    """
+
+
 def conservation_run(commands_after):
     """Total momentum and energy (KE + sum m u) before and after 5 steps of a disordered
     viscous flow on a periodic lattice, the heating of each particle and the last step's stages."""
@@ -63,12 +75,7 @@ def conservation_run(commands_after):
 
     instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     try:
-        instance.commands_string(lattice_commands(24, margin=1.1) + """
-            displace_atoms all random 0.003 0.003 0 71 units box
-            variable vx atom 0.02*sin(2*PI*y)+normal(0,0.005,4928)
-            variable vy atom normal(0,0.005,8271)
-            velocity all set v_vx v_vy NULL units box
-        """ + commands_after + "\n run 0")
+        instance.commands_string(disordered_flow(0.02, 0.005) + commands_after + "\n run 0")
         e0, p0, u0 = totals(instance)
         instance.command("run 5")
         e1, p1, u1 = totals(instance)
@@ -122,12 +129,7 @@ def shaken_flow(neighbour_commands, style):
     disordered periodic lattice, with these neighbour settings."""
     instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     try:
-        instance.commands_string(lattice_commands(24, margin=1.1) + f"""
-            {neighbour_commands}
-            displace_atoms all random 0.003 0.003 0 71 units box
-            variable vx atom 0.3*sin(2*PI*y)+normal(0,0.05,4928)
-            variable vy atom normal(0,0.05,8271)
-            velocity all set v_vx v_vy NULL units box
+        instance.commands_string(disordered_flow(0.3, 0.05, neighbour_commands) + f"""
             set group all d_u 2.0
             pair_style hybrid/overlay godunov/sph order 2 sph/viscous/{style}
             pair_coeff * * godunov/sph 1.4

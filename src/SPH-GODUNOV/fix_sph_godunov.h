@@ -97,7 +97,6 @@ class FixSPHGodunov : public Fix {
   };
 
   /// the global stability scales of one force evaluation
-
   struct StabilityScales {
     double viscous;    // min h^2/nu of the viscous pair styles
     double signal;     // min h/v_sig of the hydrodynamic ones

@@ -178,8 +178,8 @@ void FixSPHGodunovBlock::mirror_fluid_velocity(const Kernel &kernel,
   double **v = atom->v;
   const int *mask = atom->mask;
   const double *h = hub_->smoothing_length();
-  // the fluid's average from the velocities as they are, before any block particle changes
-  mirrored_.resize(3 * static_cast<size_t>(atom->nlocal));
+  // the average reads fluid atoms only and the loop writes block atoms only, so v can be set
+  // in place
   for (int ii = 0; ii < full.inum; ++ii) {
     const int i = full.ilist[ii];
     if (!(mask[i] & groupbit)) continue;
@@ -195,13 +195,8 @@ void FixSPHGodunovBlock::mirror_fluid_velocity(const Kernel &kernel,
       for (int a = 0; a < 3; ++a) average[a] += w * v[j][a];
     }
     for (int a = 0; a < 3; ++a)
-      mirrored_[3 * i + a] = weight > 0.0 ? 2.0 * prescribed_[3 * i + a] - average[a] / weight
-                                         : prescribed_[3 * i + a];
-  }
-  for (int ii = 0; ii < full.inum; ++ii) {
-    const int i = full.ilist[ii];
-    if (mask[i] & groupbit)
-      for (int a = 0; a < 3; ++a) v[i][a] = mirrored_[3 * i + a];
+      v[i][a] = weight > 0.0 ? 2.0 * prescribed_[3 * i + a] - average[a] / weight
+                             : prescribed_[3 * i + a];
   }
 }
 

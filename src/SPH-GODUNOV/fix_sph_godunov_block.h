@@ -50,7 +50,6 @@ class FixSPHGodunovBlock : public Fix, public FixSPHGodunov::BoundaryVelocity {
   bool noslip_;           // wall noslip: v = 2 v_prescribed - the fluid's kernel average
   int boundary_groupbit_;    // the atoms of every block: not fluid
   std::vector<double> prescribed_;    // wall noslip: the prescribed v of the owned atoms
-  std::vector<double> mirrored_;      // wall noslip: their new v, before any is set
   double *work_;
   int nmax_;
 

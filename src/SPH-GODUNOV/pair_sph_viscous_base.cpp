@@ -24,7 +24,7 @@ using namespace LAMMPS_NS;
 PairSPHViscousBase::PairSPHViscousBase(LAMMPS *lmp, const char *style) :
     PairSPHBase(lmp, style, "nu"), dynamic_(DynamicViscosity::Local), eta_(nullptr),
     nu_variable_index_(-1), nu_(nullptr), nmax_(0), comm_stage_(CommStage::KinematicViscosity),
-    kept_pairs_in_use_(false), kept_pairs_pass_(-1)
+    kept_pairs_pass_(-1)
 {
   comm_forward = 1;
   comm_reverse = 1;

@@ -72,8 +72,7 @@ class PairSPHViscousBase : public PairSPHBase {
   /// the first stage and read at the others (docs/design.md); elsewhere nothing is kept.
   template <class Kernel> void prepare_supported_pairs(double s, const double *h)
   {
-    kept_pairs_in_use_ = hub_->in_viscous_stage();
-    if (!kept_pairs_in_use_ || kept_pairs_pass_ == hub_->density_passes()) return;
+    if (!hub_->in_viscous_stage() || kept_pairs_pass_ == hub_->density_passes()) return;
     kept_pairs_pass_ = hub_->density_passes();
     const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
     kept_first_.resize(pairs.inum + 1);
@@ -91,7 +90,7 @@ class PairSPHViscousBase : public PairSPHBase {
   }
   template <class Kernel> SupportedPairs supported_pairs(int ii, int i, double s, const double *h)
   {
-    if (kept_pairs_in_use_) {
+    if (hub_->in_viscous_stage()) {
       const std::size_t first = kept_first_[ii];
       return {static_cast<int>(kept_first_[ii + 1] - first), kept_index_.data() + first,
               kept_fi_.data() + first, kept_fj_.data() + first};
@@ -110,7 +109,6 @@ class PairSPHViscousBase : public PairSPHBase {
   CommStage comm_stage_;
 
   // the pairs kept over the rkl2 stages (prepare_supported_pairs)
-  bool kept_pairs_in_use_;
   bigint kept_pairs_pass_;    // the hub's density pass they belong to
   std::vector<std::size_t> kept_first_;
   std::vector<int> kept_index_;
