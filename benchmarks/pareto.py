@@ -87,13 +87,13 @@ def lmp(arguments, cwd, ranks=1):
     return subprocess.run(cmd, capture_output=True, text=True, check=True, cwd=cwd).stdout
 
 
-def run_example(folder, input_file, variables, out):
-    """lmp's output of an example input run in its folder, its output folder -var out set to
-    out and the other -var NAME VALUE pairs from variables."""
+def run_example(folder, input_file, variables, out, ranks=1):
+    """lmp's output of an example input run in its folder on ranks MPI ranks, its output
+    folder -var out set to out and the other -var NAME VALUE pairs from variables."""
     arguments = ["-in", input_file, "-log", "none", "-nocite", "-var", "out", out]
     for key, value in variables.items():
         arguments += ["-var", key, str(value)]
-    return lmp(arguments, folder)
+    return lmp(arguments, folder, ranks)
 
 
 def loop_totals(text):
@@ -165,13 +165,14 @@ def pareto_plot(rows, settings, png, ylabel, title, reference_prefix="LAMMPS"):
     save(fig, png)
 
 
-def report(rows, columns, reference, settings, png, ylabel, title):
+def report(rows, columns, reference, settings, png, ylabel, title, reference_prefix="LAMMPS"):
     """Print the rows as a Markdown table (columns: (header, key, format)), the ratios against
-    the reference setting, and draw the Pareto plot."""
+    the reference setting, and draw the Pareto plot (dashed: the settings whose names start
+    with reference_prefix)."""
     print("| " + " | ".join(header for header, _, _ in columns) + " |")
     print("|" + "---|" * len(columns))
     for r in rows:
         print("| " + " | ".join(format(r[key], spec) for _, key, spec in columns) + " |")
     print()
     print(ratio_table(rows, reference))
-    pareto_plot(rows, settings, png, ylabel, title)
+    pareto_plot(rows, settings, png, ylabel, title, reference_prefix)

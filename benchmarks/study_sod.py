@@ -4,8 +4,11 @@ L1 error of rho over |x| < 0.4 against the exact solution), our hydrodynamic set
 LAMMPS's sph/idealgas (examples/sod/in.sod.lammps-sph), over a factor 8 in particle spacing,
 interleaved in one invocation on one rank, each time the median of --repeat runs of the loop
 to t = 0.15 (one for runs over 20 s). Writes a Markdown table and docs/figures/sod_pareto.png.
+--rows-across and --ranks make a tube of more particles at the same resolution (the largest
+runs: --sizes 800 --rows-across 64 --ranks 2 is 102400 particles).
 
 usage: python benchmarks/study_sod.py [--sizes 50 100 200 400] [--repeat 3] [--out DIR]
+                                      [--rows-across 8] [--ranks 1] [--settings WORD ...]
 """
 
 import argparse
@@ -21,6 +24,9 @@ SOD = os.path.join(REPO, "examples", "sod")
 SETTINGS = {
     "godunov/sph order 2 (exact solver)": ("in.sod", "gsph2", {}),
     "godunov/sph order 2, kernel spline": ("in.sod", "gsph2", {"kernel": "spline"}),
+    "godunov/sph order 2, lists support": ("in.sod", "gsph2", {"lists": "support"}),
+    "godunov/sph order 2, kernel spline, lists support": ("in.sod", "gsph2",
+                                                          {"kernel": "spline", "lists": "support"}),
     "godunov/sph order 2, solver hllc": ("in.sod", "gsph2hllc", {}),
     "godunov/sph order 2, limiter minmod": ("in.sod", "gsph2minmod", {}),
     "godunov/sph order 1": ("in.sod", "gsph1", {}),
@@ -29,12 +35,12 @@ SETTINGS = {
 }
 
 
-def run(name, n):
+def run(name, n, rows_across, ranks):
     """Seconds of the loop to t = 0.15; atoms, steps and the L1 errors."""
     input_file, scheme, variables = SETTINGS[name]
-    settings = {"n": n, **({"scheme": scheme} if scheme else {}), **variables}
+    settings = {"n": n, "ny": rows_across, **({"scheme": scheme} if scheme else {}), **variables}
     with tempfile.TemporaryDirectory() as out:
-        text = run_example(SOD, input_file, settings, out)
+        text = run_example(SOD, input_file, settings, out, ranks)
         name = f"sod_{scheme}_{n}.dump" if scheme else f"sod_lammps-sph_{n}.dump"
         dump = read_dump(os.path.join(out, name))
     if not scheme:
@@ -42,7 +48,8 @@ def run(name, n):
     # the longest loop is the run to t = 0.15 (the others are run 0)
     seconds, _, steps, atoms = max(LOOP.findall(text), key=lambda m: int(m[2]))
     errors = l1_errors(dump, 0.15)
-    return float(seconds), {"atoms": int(atoms), "steps": int(steps), "error": errors["rho"],
+    return float(seconds), {"atoms": int(atoms), "ranks": ranks, "steps": int(steps),
+                            "error": errors["rho"],
                             "error_v": errors["v"], "error_p": errors["p"]}
 
 
@@ -51,6 +58,8 @@ def main():
     parser.add_argument("--sizes", type=int, nargs="+", default=[50, 100, 200, 400])
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--out", default=os.path.join(REPO, "docs", "figures"))
+    parser.add_argument("--rows-across", type=int, default=8)
+    parser.add_argument("--ranks", type=int, default=1)
     parser.add_argument("--rows", help="a JSON-lines file of rows from an earlier run")
     parser.add_argument("--settings", nargs="+", help="run only the settings whose names "
                         "contain one of these words")
@@ -58,8 +67,10 @@ def main():
     # all settings at one resolution, then the next
     cells = [(name, n) for n in args.sizes for name in SETTINGS
              if not args.settings or any(word in name for word in args.settings)]
-    rows = study_rows(args.rows, cells, run, args.repeat)
+    rows = study_rows(args.rows, cells,
+                      lambda name, n: run(name, n, args.rows_across, args.ranks), args.repeat)
     report(rows, [("setting", "setting", ""), ("n", "n", "d"), ("atoms", "atoms", "d"),
+                  ("ranks", "ranks", "d"),
                   ("steps", "steps", "d"), ("loop s", "seconds", ".3g"), ("L1 rho", "error", ".3e"),
                   ("L1 v", "error_v", ".3e"), ("L1 p", "error_p", ".3e")],
            "LAMMPS sph/idealgas", list(SETTINGS), os.path.join(args.out, "sod_pareto.png"),

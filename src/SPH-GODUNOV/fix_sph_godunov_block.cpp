@@ -138,11 +138,12 @@ void FixSPHGodunovBlock::initial_integrate(int)
 
 /* ----------------------------------------------------------------------
    the velocity at the new time and position, before the forces need it
+   (wall noslip: the hub's boundary pass evaluates it, after the density pass)
 ------------------------------------------------------------------------- */
 
 void FixSPHGodunovBlock::post_integrate()
 {
-  prescribe_velocity();
+  if (!noslip_) prescribe_velocity();
 }
 
 /// variables that read `time` see the current time plus offset
