@@ -1,7 +1,8 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Benchmark (not a test): the cost of godunov/sph alone, the viscosity alone (double and single
-sum), both (hybrid/overlay), standard SPH, and LAMMPS's own SPH package (pair sph/idealgas and
-the viscous sph/taitwater/morris, atom_style sph) on the same periodic particle set, at about
+sum), both (hybrid/overlay; also the cheapest pair of them: order 1, HLLC, single sum),
+standard SPH, and LAMMPS's own SPH package (pair sph/idealgas and the viscous
+sph/taitwater/morris, atom_style sph) on the same periodic particle set, at about
 1e4 and 4e4 particles, on 1 and 2 MPI ranks, all in one run. Like for like: every style's pairs
 are counted in a half list (each pair once: the hub's vector [7] for ours, LAMMPS's half list
 for the SPH package), each cell is the median of --repeat runs, and LAMMPS's styles run both
@@ -49,6 +50,10 @@ CASES = {
     "godunov/sph + viscosity": ("pair_style hybrid/overlay godunov/sph order 2 sph/viscous/double-sum\n"
                                 "pair_coeff * * godunov/sph 1.6666667\n"
                                 "pair_coeff * * sph/viscous/double-sum 0.01"),
+    "godunov/sph order 1 hllc + single sum": (
+        "pair_style hybrid/overlay godunov/sph order 1 solver hllc sph/viscous/single-sum\n"
+        "pair_coeff * * godunov/sph 1.6666667\n"
+        "pair_coeff * * sph/viscous/single-sum 0.01"),
     "sph/viscous/single-sum": "pair_style sph/viscous/single-sum\npair_coeff * * 0.01",
     "sph/standard": "pair_style sph/standard\npair_coeff * * 1.6666667",
 }

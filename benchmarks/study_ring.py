@@ -6,8 +6,8 @@ interleaved in one invocation. The reference is the full axisymmetric equations 
 (sphgodunov.axisymmetric): eq. (42) is their thin-ring limit and lies 7% above them at the
 peak here (docs/disc.md), a model error that no resolution removes. Errors, in units of eq.
 (42)'s peak, over the ring (where the reference exceeds a tenth of its peak): the rms of every
-particle's Sigma (d_rho) about the reference, the rms of the radial median profile about it
-(the ring's means), and the azimuthal scatter about that median. The cutoff's hcap follows the
+particle's Sigma (d_rho) about the reference, that of the radial median profile at the
+particles (the ring's means) and the azimuthal scatter about that median. The cutoff's hcap follows the
 resolution (0.06 at 10410 particles, as sqrt(10410/N)), so that it covers the same 99% of the
 particles. Writes a Markdown table and docs/figures/ring_pareto.png.
 
@@ -24,6 +24,7 @@ import tempfile
 import numpy as np
 
 from pareto import REPO, loop_totals, report, run_example, study_rows
+from sphgodunov.analytic import ring_surface_density
 from sphgodunov.axisymmetric import spread_ring
 from sphgodunov.ring import radial_profile, snapshots
 
@@ -38,18 +39,15 @@ SETTINGS = {
 def errors_against(snap, r_ref, sigma_ref):
     """rms of the particles' Sigma, of the radial median profile and of the scatter about
     that median, over the ring, in units of eq. (42)'s peak."""
-    from sphgodunov.analytic import ring_surface_density
     fine = np.linspace(0.3, 2.0, 20001)
     peak = ring_surface_density(fine, TAU).max()
     reference_at = lambda r: np.interp(r, r_ref, sigma_ref, left=0.0, right=0.0)
     ring = reference_at(snap["r"]) > 0.1 * sigma_ref.max()
     r, sigma = snap["r"][ring], snap["d_rho"][ring]
-    r_bins, median = radial_profile(snap["r"], snap["d_rho"])
-    in_ring = reference_at(r_bins) > 0.1 * sigma_ref.max()
+    median_at = np.interp(r, *radial_profile(snap["r"], snap["d_rho"]))
     rms = lambda values: float(np.sqrt(np.mean(values ** 2)) / peak)
-    return {"error": rms(sigma - reference_at(r)),
-            "error_profile": rms(median[in_ring] - reference_at(r_bins[in_ring])),
-            "scatter": rms(sigma - np.interp(r, r_bins, median))}
+    return {"error": rms(sigma - reference_at(r)), "error_profile": rms(median_at - reference_at(r)),
+            "scatter": rms(sigma - median_at)}
 
 
 def run(name, particles, reference):

@@ -197,6 +197,20 @@ def test_sod_is_independent_of_the_number_of_ranks(tmp_path, nprocs):
     assert_same_columns(dumps[1], dumps[nprocs], ("x", "vx", "d_rho", "d_u"), 2e-14)
 
 
+def test_support_lists_give_the_tube_of_the_cutoff_lists(tmp_path):
+    """fix sph/godunov lists support (atom_style sphere, neighbor multi) visits fewer
+    neighbours (n = 100: 81 against 438 per particle in the density pass, 83 against 219 pairs)
+    and must give the same tube. Measured largest differences at n = 50 with htol 1e-13 (x,
+    vx, rho, u): 6.7e-16, 3.6e-15, 2.8e-15, 1.2e-14, round-off; with the default htol 1e-6
+    they are 3.8e-10, 5.4e-9, 1.3e-9, 1.7e-8, as the other summation order ends some
+    particle's smoothing-length iteration one pass earlier or later."""
+    dumps = {}
+    for lists in ("cutoff", "support"):
+        run_sod(tmp_path / lists, 50, "gsph2", ["-var", "lists", lists, "-var", "htol", "1e-13"])
+        dumps[lists] = read_dump(str(tmp_path / lists / "sod_gsph2_50.dump"))
+    assert_same_columns(dumps["cutoff"], dumps["support"], ("x", "vx", "d_rho", "d_u"), 1e-13)
+
+
 def test_lammps_sph_package_on_the_same_tube(tmp_path):
     """The same tube with LAMMPS's own SPH package (Lucy kernel of support 4.5 dx, continuity
     density refreshed by sph/rhosum every step, alpha = 1), for the comparison in the docs.
