@@ -124,14 +124,14 @@ def test_rkl2_is_independent_of_the_number_of_ranks(tmp_path, nprocs, hydro):
     assert l2_error(serial, 0.05, 0.1) < (3.8e-3 if hydro == "no" else 2.2e-3)
 
 
-def shaken_flow(neighbour_commands, style):
-    """x and v, ordered by atom ID, after 10 steps of GSPH with a viscous style under rkl2 on a
-    disordered periodic lattice, with these neighbour settings."""
+def shaken_flow(neighbour_commands, style, options=""):
+    """x and v, ordered by atom ID, after 10 steps of GSPH with a viscous style (and its
+    options) under rkl2 on a disordered periodic lattice, with these neighbour settings."""
     instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     try:
         instance.commands_string(disordered_flow(0.3, 0.05, neighbour_commands) + f"""
             set group all d_u 2.0
-            pair_style hybrid/overlay godunov/sph order 2 sph/viscous/{style}
+            pair_style hybrid/overlay godunov/sph order 2 sph/viscous/{style} {options}
             pair_coeff * * godunov/sph 1.4
             pair_coeff * * sph/viscous/{style} 0.05
             fix integrate all sph/godunov/integrate cvisc 0.5 rkl2 6
@@ -144,18 +144,23 @@ def shaken_flow(neighbour_commands, style):
     return x, v
 
 
-@pytest.mark.parametrize("style", ["single-sum", "double-sum"])
-def test_rkl2_stages_follow_rebuilt_and_resorted_lists(style):
+@pytest.mark.parametrize("style,options", [("single-sum", ""), ("double-sum", ""),
+                                           ("double-sum", "gradient corrected")])
+def test_rkl2_stages_follow_rebuilt_and_resorted_lists(style, options):
     # The viscous styles keep each pair's kernel factors from a step's first stage to its
-    # last (x, h and the lists are those of one density pass). Lists rebuilt and atoms
-    # re-sorted (local indices permuted) at every step must give what lists rebuilt only when
-    # the skin asks give, to round-off: factors kept past their density pass would differ by
-    # the particles' motion (about 0.06 dx per step here) or point at other atoms. Measured
-    # largest difference 1.1e-16 in x and 1.7e-16 (single sum) and 2.4e-16 (double sum) in v,
-    # the sums' order changing with the sort; with the factors of the first step kept for all
-    # (a deliberately broken build) 2.0e-3 in x and 7.6e-2 in v. Threshold 1e-14.
-    x_rare, v_rare = shaken_flow("", style)
+    # last, and so does the hub's gradient pass of the double sum (its pairs' weights and,
+    # corrected, each particle's inverse moment): x, h and the lists are those of one density
+    # pass. Lists rebuilt and atoms re-sorted (local indices permuted) at every step must give
+    # what lists rebuilt only when the skin asks give, to round-off: factors kept past their
+    # density pass would differ by the particles' motion (about 0.06 dx per step here) or
+    # point at other atoms. Measured largest difference 1.1e-16 in x and 1.7e-16 (single sum)
+    # and 2.4e-16 (double sum, both gradients) in v, the sums' order changing with the sort;
+    # with the factors of the first step kept for all (a deliberately broken build) 2.0e-3 in
+    # x and 7.6e-2 in v, and with only the gradient pass's kept so (double sum) 1.5e-3 and
+    # 6.4e-2 (symmetric), 1.5e-3 and 6.5e-2 (corrected).
+    # Threshold 1e-14.
+    x_rare, v_rare = shaken_flow("", style, options)
     x_every, v_every = shaken_flow("neigh_modify every 1 delay 0 check no\n"
-                                      "atom_modify sort 1 0.0", style)
+                                      "atom_modify sort 1 0.0", style, options)
     assert np.abs(x_every - x_rare).max() < 1e-14
     assert np.abs(v_every - v_rare).max() < 1e-14

@@ -52,7 +52,7 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     time_centring_requested_(false), gradient_form_(GradientForm::Symmetric),
     requester_viscous_(false), hydro_velocity_gradient_(false), viscous_substeps_(false),
     in_viscous_stage_(false), density_passes_(0), stage_force_(nullptr),
-    stage_energy_rate_(nullptr), nmax_stage_(0),
+    stage_energy_rate_(nullptr), nmax_stage_(0), stage_gradient_pass_(-1),
     pressure_source_(nullptr), planner_(nullptr), nmax_(0), nmax_velocity_gradient_(0),
     nmax_density_gradient_(0), nmax_pressure_gradient_(0), nmax_hydro_(0),
     comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), viscous_scale_local_(0.0),
@@ -719,8 +719,15 @@ void FixSPHGodunov::evaluate_viscous_rates()
   comm->forward_comm(this, 3);
   if (!boundaries_.empty()) update_boundary_velocities(false);
   if (gradient_requested_) {
+    // the first stage of a step finds the pairs and keeps them, the others reuse them
     SPHGodunov::with_kernel(kernel_, domain->dimension, [&](auto kernel) {
-      compute_gradients<decltype(kernel), true, false, false>(kernel);
+      using Kernel = decltype(kernel);
+      if (stage_gradient_pass_ != density_passes_) {
+        stage_gradient_pass_ = density_passes_;
+        compute_gradients<Kernel, true, false, false, true>(kernel);
+      } else {
+        kept_velocity_gradient<Kernel::dimension>();
+      }
     });
     comm_stage_ = CommStage::VelocityGradient;
     comm->forward_comm(this, GRADIENT_COMPONENTS);
@@ -941,7 +948,7 @@ void FixSPHGodunov::stop_on_smoothing_length(int i, double h_needed, int neighbo
    grad p_i = sum_j (m_j/rho_j) (p_j - p_i) grad_i W
 ------------------------------------------------------------------------- */
 
-template <class Kernel, bool VELOCITY, bool DENSITY, bool PRESSURE>
+template <class Kernel, bool VELOCITY, bool DENSITY, bool PRESSURE, bool KEEP>
 void FixSPHGodunov::compute_gradients(const Kernel &)
 {
   constexpr int DIM = Kernel::dimension;
@@ -958,9 +965,19 @@ void FixSPHGodunov::compute_gradients(const Kernel &)
   const int *ilist = neighbours.ilist;
   const int *numneigh = neighbours.numneigh;
   int *const *firstneigh = neighbours.firstneigh;
+  if (KEEP) {
+    stage_gradient_first_.resize(inum + 1);
+    stage_gradient_index_.clear();
+    stage_gradient_weight_.clear();
+    if (corrected) {
+      stage_gradient_inverse_.resize(9 * static_cast<std::size_t>(inum));
+      stage_gradient_corrected_.resize(inum);
+    }
+  }
 
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
+    if (KEEP) stage_gradient_first_[ii] = stage_gradient_index_.size();
     double g[GRADIENT_COMPONENTS] = {0.0};
     double moment[9] = {0.0};    // -sum_j V_j del (x) F del, the corrected gradient's
     double grho[3] = {0.0, 0.0, 0.0}, gp[3] = {0.0, 0.0, 0.0};
@@ -991,6 +1008,10 @@ void FixSPHGodunov::compute_gradients(const Kernel &)
       for (int b = 0; b < DIM; ++b) del[b] = x[i][b] - x[j][b];
       const double mj = particle_mass(j);
       const double weight = mj / rho[j] * f;
+      if (KEEP) {
+        stage_gradient_index_.push_back(j);
+        stage_gradient_weight_.push_back(weight);
+      }
       if (VELOCITY)
         for (int a = 0; a < DIM; ++a) {
           const double dv = weight * (v[j][a] - vi[a]);
@@ -1006,8 +1027,12 @@ void FixSPHGodunov::compute_gradients(const Kernel &)
     }
     if (corrected) {
       double inverse[9];
-      if (SPHGodunov::invert_moment(moment, DIM, inverse))
-        SPHGodunov::correct_gradient(g, inverse, DIM);
+      const bool invertible = SPHGodunov::invert_moment(moment, DIM, inverse);
+      if (invertible) SPHGodunov::correct_gradient(g, inverse, DIM);
+      if (KEEP) {
+        stage_gradient_corrected_[ii] = invertible;
+        std::copy(inverse, inverse + 9, &stage_gradient_inverse_[9 * static_cast<std::size_t>(ii)]);
+      }
     }
     if (VELOCITY)
       for (int c = 0; c < GRADIENT_COMPONENTS; ++c) velocity_gradient_[i][c] = g[c];
@@ -1015,6 +1040,40 @@ void FixSPHGodunov::compute_gradients(const Kernel &)
       for (int b = 0; b < 3; ++b) density_gradient_[i][b] = grho[b];
     if (PRESSURE)
       for (int b = 0; b < 3; ++b) pressure_gradient_[i][b] = gp[b];
+  }
+  if (KEEP) stage_gradient_first_[inum] = stage_gradient_index_.size();
+}
+
+/// G of a later viscous stage from the pairs the first one kept: the sums of
+/// compute_gradients in the same order, with the stage's v
+template <int DIM>
+void FixSPHGodunov::kept_velocity_gradient()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  const double symmetric = gradient_form_ != GradientForm::NonSymmetric ? 1.0 : 0.0;
+  const bool corrected = gradient_form_ == GradientForm::Corrected;
+  const NeighbourView neighbours = full_neighbours();
+  const int *index = stage_gradient_index_.data();
+  const double *weights = stage_gradient_weight_.data();
+  for (int ii = 0; ii < neighbours.inum; ++ii) {
+    const int i = neighbours.ilist[ii];
+    double g[GRADIENT_COMPONENTS] = {0.0};
+    double vi[3] = {0.0, 0.0, 0.0};
+    for (int a = 0; a < DIM; ++a) vi[a] = symmetric * v[i][a];
+    for (std::size_t k = stage_gradient_first_[ii]; k < stage_gradient_first_[ii + 1]; ++k) {
+      const int j = index[k];
+      double del[3];
+      for (int b = 0; b < DIM; ++b) del[b] = x[i][b] - x[j][b];
+      for (int a = 0; a < DIM; ++a) {
+        const double dv = weights[k] * (v[j][a] - vi[a]);
+        for (int b = 0; b < DIM; ++b) g[3 * a + b] += dv * del[b];
+      }
+    }
+    if (corrected && stage_gradient_corrected_[ii])
+      SPHGodunov::correct_gradient(g, &stage_gradient_inverse_[9 * static_cast<std::size_t>(ii)],
+                                   DIM);
+    for (int c = 0; c < GRADIENT_COMPONENTS; ++c) velocity_gradient_[i][c] = g[c];
   }
 }
 
@@ -1234,5 +1293,9 @@ double FixSPHGodunov::memory_usage()
   return (4.0 * nmax_ + (double) GRADIENT_COMPONENTS * nmax_velocity_gradient_ +
           3.0 * (nmax_density_gradient_ + nmax_pressure_gradient_) + 2.0 * nmax_hydro_ +
           4.0 * nmax_stage_) *
-      sizeof(double);
+      sizeof(double) +
+      stage_gradient_first_.capacity() * sizeof(std::size_t) +
+      stage_gradient_index_.capacity() * sizeof(int) +
+      (stage_gradient_weight_.capacity() + stage_gradient_inverse_.capacity()) * sizeof(double) +
+      stage_gradient_corrected_.capacity();
 }

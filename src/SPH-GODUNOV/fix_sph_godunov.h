@@ -258,6 +258,15 @@ class FixSPHGodunov : public Fix {
   double **stage_force_;       // forces and de/dt of the viscous stages (owned + ghost)
   double *stage_energy_rate_;
   int nmax_stage_;
+  // the velocity-gradient pass of the viscous stages keeps its pairs from the first stage of a
+  // step (x, rho, h and the lists are the step's in all its stages): per atom of the full
+  // list, its neighbours j inside the support with m_j/rho_j F_ij, and with `gradient
+  // corrected` the inverse first moment (9 values) and whether the moment could be inverted
+  bigint stage_gradient_pass_;    // the density pass they belong to
+  std::vector<std::size_t> stage_gradient_first_;
+  std::vector<int> stage_gradient_index_;
+  std::vector<double> stage_gradient_weight_, stage_gradient_inverse_;
+  std::vector<char> stage_gradient_corrected_;
   PressureSource *pressure_source_;
   StepPlanner *planner_;
   std::vector<StepLimiter *> limiters_;
@@ -306,8 +315,9 @@ class FixSPHGodunov : public Fix {
   template <class Kernel> void compute_density(const Kernel &);
   template <class Kernel> [[noreturn]] void stop_on_smoothing_length(int i, double h_needed,
                                                                      int neighbours);
-  template <class Kernel, bool VELOCITY, bool DENSITY, bool PRESSURE>
+  template <class Kernel, bool VELOCITY, bool DENSITY, bool PRESSURE, bool KEEP = false>
   void compute_gradients(const Kernel &);
+  template <int DIM> void kept_velocity_gradient();
   int gradient_comm_size() const;
   bool velocity_gradient_in_force_pass() const;
   void update_boundary_velocities(bool refresh);
