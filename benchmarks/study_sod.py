@@ -48,9 +48,9 @@ def run(name, n, rows_across, ranks):
     # the longest loop is the run to t = 0.15 (the others are run 0)
     seconds, _, steps, atoms = max(LOOP.findall(text), key=lambda m: int(m[2]))
     errors = l1_errors(dump, 0.15)
-    return float(seconds), {"atoms": int(atoms), "ranks": ranks, "steps": int(steps),
-                            "error": errors["rho"],
-                            "error_v": errors["v"], "error_p": errors["p"]}
+    return float(seconds), {"atoms": int(atoms), "rows_across": rows_across, "ranks": ranks,
+                            "steps": int(steps), "error": errors["rho"], "error_v": errors["v"],
+                            "error_p": errors["p"]}
 
 
 def main():

@@ -81,26 +81,31 @@ namespace detail {
 }    // namespace detail
 
 /// Exact solver by Newton iteration on the Lagrangian wave curves (van Leer 1997): acoustic
-/// first guess, two-rarefaction guess when that is below both pressures, vacuum test first.
+/// first guess, which is the answer for a weak jump; else the vacuum test, the two-rarefaction
+/// guess when the acoustic one is below both pressures, and Newton steps.
 inline RiemannResult riemann_exact(const FluidState &L, const FluidState &R, double gamma,
                                    double tolerance, int max_iterations)
 {
   const double floor = RIEMANN_PRESSURE_FLOOR * std::max(L.p, R.p);
-  const double cL = detail::sound_speed(L, gamma), cR = detail::sound_speed(R, gamma);
-
-  if (detail::opens_vacuum(L, R, gamma, cL, cR)) return detail::vacuum(L, R, gamma, cL, cR);
-
-  const double CL = L.rho * cL, CR = R.rho * cR;    // Lagrangian sound speeds sqrt(gamma p rho)
+  // Lagrangian sound speeds rho c = sqrt(gamma p rho)
+  const double CL = std::sqrt(gamma * L.p * L.rho), CR = std::sqrt(gamma * R.p * R.rho);
   const double inv_CLR = 1.0 / (CL + CR);
   double p = (CR * L.p + CL * R.p - CL * CR * (R.u - L.u)) * inv_CLR;
 
   // weak jumps: the acoustic (linearised) solution differs from the exact one by O(jump^2),
   // below the tolerance when the relative jump J = max(|dp|/max p, |du|/min c) is below its
-  // square root (tested as dp^2 < tol max(p)^2 and du^2 < tol min(c)^2, without divisions)
-  const double dp = R.p - L.p, du = R.u - L.u;
-  const double pmax = std::max(L.p, R.p), cmin = std::min(cL, cR);
-  if (dp * dp < tolerance * pmax * pmax && du * du < tolerance * cmin * cmin && p > floor)
+  // square root (tested as dp^2 < tol max(p)^2 and du^2 rho < tol gamma p on both sides,
+  // without divisions). Such a jump opens no vacuum, which needs (gamma - 1) du >= 2 (cL + cR)
+  // >= 4 min c, as long as (gamma - 1)^2 tol < 16.
+  const double dp = R.p - L.p, du = R.u - L.u, du2 = du * du;
+  const double pmax = std::max(L.p, R.p);
+  if (dp * dp < tolerance * pmax * pmax && du2 * L.rho < tolerance * gamma * L.p &&
+      du2 * R.rho < tolerance * gamma * R.p && p > floor &&
+      (gamma - 1.0) * (gamma - 1.0) * tolerance < 16.0)
     return {p, (CL * L.u + CR * R.u + L.p - R.p) * inv_CLR, 0, true, false, false};
+
+  const double cL = CL / L.rho, cR = CR / R.rho;
+  if (detail::opens_vacuum(L, R, gamma, cL, cR)) return detail::vacuum(L, R, gamma, cL, cR);
   if (p < std::min(L.p, R.p)) {
     // both waves are rarefactions: this guess is then the exact solution
     if (gamma == 1.0) {
