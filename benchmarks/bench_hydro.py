@@ -1,6 +1,6 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Benchmark (not a test): the cost of godunov/sph alone, the viscosity alone (double and single
-sum), both (hybrid/overlay; also the cheapest pair of them: order 1, HLLC, single sum),
+sum), both (hybrid/overlay; also order 1 with HLLC and the single sum),
 standard SPH, and LAMMPS's own SPH package (pair sph/idealgas and the viscous
 sph/taitwater/morris, atom_style sph) on the same periodic particle set, at about
 1e4 and 4e4 particles, on 1 and 2 MPI ranks, all in one run. Like for like: every style's pairs

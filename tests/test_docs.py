@@ -1,9 +1,12 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Every example in docs/*.rst runs: each paragraph of a page's Examples block replaces the
-page's own line in a small complete set-up, which then runs a few steps."""
+page's own line in a small complete set-up, which then runs a few steps. And the headline of
+docs/accuracy-cost.md is that of the studies' rows."""
 
 import glob
 import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -83,3 +86,12 @@ def test_doc_example_runs(page, example):
         assert np.all(np.isfinite(v))
     finally:
         lmp.close()
+
+
+def test_the_headline_is_that_of_the_studies_rows():
+    """The headline table of docs/accuracy-cost.md is what benchmarks/headline.py makes of the
+    studies' rows in benchmarks/results: rows measured anew must bring the table with them."""
+    table = subprocess.run([sys.executable, os.path.join(REPO, "benchmarks", "headline.py")],
+                           capture_output=True, text=True, check=True).stdout.strip()
+    assert table.count("\n") == 6    # the header, the rule and the five problems
+    assert table in open(os.path.join(REPO, "docs", "accuracy-cost.md")).read()
