@@ -19,7 +19,7 @@ import tempfile
 
 import numpy as np
 
-from pareto import REPO, loop_totals, pareto_plot, ratio_table, run_example, timed
+from pareto import REPO, convergence_table, loop_totals, pareto_plot, ratio_table, run_example, timed
 from sphgodunov.couette import l2_error, profiles
 
 COUETTE = os.path.join(REPO, "examples", "couette")
@@ -115,7 +115,8 @@ def table(rows):
         dt_err = f"{r['time_error']:.1e}" if "time_error" in r else ""
         lines.append(f"| {r['setting']} | {r['n']} | {r['atoms']} | {r['steps']} | "
                      f"{r['seconds']:.3g} | {r['error']:.2e} | {dt_err} |")
-    return "\n".join(lines) + "\n\n" + ratio_table(rows, "LAMMPS sph/taitwater/morris")
+    return ("\n".join(lines) + "\n\n" + ratio_table(rows, "LAMMPS sph/taitwater/morris") +
+            "\n\n" + convergence_table(rows))
 
 
 def main():

@@ -89,7 +89,8 @@ def main():
            os.path.join(args.out, "ring_pareto.png"),
            "rms Sigma error against the axisymmetric equations",
            f"viscous ring, nu = {NU:g}, tau = 0.016 to {TAU:g} (labels: particles)",
-           reference_prefix="explicit")
+           reference_prefix="explicit", spacing=lambda n: n ** -0.5,
+           spacing_label="mean particle spacing, as 1/sqrt(particles)")
 
 
 if __name__ == "__main__":

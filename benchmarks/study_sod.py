@@ -70,7 +70,7 @@ def main():
     rows = study_rows(args.rows, cells,
                       lambda name, n: run(name, n, args.rows_across, args.ranks), args.repeat)
     report(rows, [("setting", "setting", ""), ("n", "n", "d"), ("atoms", "atoms", "d"),
-                  ("ranks", "ranks", "d"),
+                  ("rows", "rows_across", "d"), ("ranks", "ranks", "d"),
                   ("steps", "steps", "d"), ("loop s", "seconds", ".3g"), ("L1 rho", "error", ".3e"),
                   ("L1 v", "error_v", ".3e"), ("L1 p", "error_p", ".3e")],
            "LAMMPS sph/idealgas", list(SETTINGS), os.path.join(args.out, "sod_pareto.png"),
