@@ -8,6 +8,7 @@ import pytest
 
 import reference
 from conftest import energy_rate, lattice_commands, per_atom, periodic_lattice
+from lammps import lammps
 
 
 def sine_shear(lmp, n, *, nu=0.1, amplitude=0.1, translation=0.0, pair_options="",
@@ -356,3 +357,60 @@ def test_corrected_gradient_lifts_the_lattice_floor_of_the_viscosity():
         floor[gradient] = e[0] - slope * q[0]
     assert 2.8e-3 < floor["symmetric"] < 3.4e-3
     assert 0.0 < floor["corrected"] < 7.5e-4
+
+
+def overlay_flow(order, viscous_pairs):
+    """x and v, by atom ID, after 10 steps of GSPH and the double sum in hybrid/overlay (in
+    this order of the sub-styles) on a disordered periodic lattice of two types, the viscosity
+    given to these type pairs."""
+    n = 24
+    dx = 1.0 / n
+    styles = {"hydro": "godunov/sph order 2", "viscous": "sph/viscous/double-sum"}
+    instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    try:
+        instance.commands_string(f"""
+            units lj
+            dimension 2
+            boundary p p p
+            atom_style atomic
+            comm_modify vel yes
+            lattice sq {n * n} origin 0.5 0.5 0.0
+            region box block 0 1 0 1 -0.5 0.5 units box
+            create_box 2 box
+            create_atoms 1 box
+            region left block 0 0.5 INF INF INF INF units box
+            set region left type 2
+            mass * {dx * dx}
+            neighbor {0.3 * dx} bin
+            fix sph all sph/godunov cutoff {3.0 * np.sqrt(2.0) * dx * 1.1}
+            displace_atoms all random 0.003 0.003 0 71 units box
+            variable vx atom 0.3*sin(2*PI*y)+normal(0,0.05,4928)
+            variable vy atom normal(0,0.05,8271)
+            velocity all set v_vx v_vy NULL units box
+            set group all d_u 2.0
+            pair_style hybrid/overlay {' '.join(styles[s] for s in order)}
+            pair_coeff * * godunov/sph 1.4
+            pair_coeff {viscous_pairs} sph/viscous/double-sum 0.05
+            fix integrate all sph/godunov/integrate
+            run 10
+        """)
+        ids = np.argsort(per_atom(instance, "id"))
+        return per_atom(instance, "x")[ids], per_atom(instance, "v")[ids]
+    finally:
+        instance.close()
+
+
+@pytest.mark.parametrize("viscous_pairs", ["* *", "1 1"])
+def test_overlay_shares_pair_factors_only_over_one_list(viscous_pairs):
+    # godunov/sph and a viscous style in hybrid/overlay read the same kernel factors: the
+    # first sub-style computes them for every pair and the second reads them, if LAMMPS gave
+    # both the same list (* *: a copy); with the viscosity on 1 1 only, the viscous style's
+    # list skips type 2 and each computes its own. Either order of the sub-styles must give
+    # the same flow to round-off. Measured largest differences in x and v: 1.1e-16, 1.3e-16
+    # (* *) and 1.1e-16, 1.6e-16 (1 1); sharing over the two lists of 1 1 (a deliberately
+    # broken build) drives an internal energy negative by step 9, and the run stops.
+    # Threshold 1e-14.
+    x_first, v_first = overlay_flow(("hydro", "viscous"), viscous_pairs)
+    x_second, v_second = overlay_flow(("viscous", "hydro"), viscous_pairs)
+    assert np.abs(x_first - x_second).max() < 1e-14
+    assert np.abs(v_first - v_second).max() < 1e-14

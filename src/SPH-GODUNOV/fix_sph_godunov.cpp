@@ -52,7 +52,8 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     time_centring_requested_(false), gradient_form_(GradientForm::Symmetric),
     requester_viscous_(false), hydro_velocity_gradient_(false), viscous_substeps_(false),
     in_viscous_stage_(false), density_passes_(0), stage_force_(nullptr),
-    stage_energy_rate_(nullptr), nmax_stage_(0), stage_gradient_pass_(-1),
+    stage_energy_rate_(nullptr), nmax_stage_(0), pair_factor_readers_(0),
+    stage_gradient_pass_(-1),
     pressure_source_(nullptr), planner_(nullptr), nmax_(0), nmax_velocity_gradient_(0),
     nmax_density_gradient_(0), nmax_pressure_gradient_(0), nmax_hydro_(0),
     comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), viscous_scale_local_(0.0),
@@ -325,6 +326,7 @@ void FixSPHGodunov::collect_requests()
   time_centring_requested_ = false;
   gradient_form_ = GradientForm::Symmetric;
   pressure_source_ = nullptr;
+  pair_factor_readers_ = 0;
   viscous_styles_.clear();
   int clients = 0;
   for (Pair *style : pair_styles_in_force(force))
@@ -1294,7 +1296,9 @@ double FixSPHGodunov::memory_usage()
           3.0 * (nmax_density_gradient_ + nmax_pressure_gradient_) + 2.0 * nmax_hydro_ +
           4.0 * nmax_stage_) *
       sizeof(double) +
-      stage_gradient_first_.capacity() * sizeof(std::size_t) +
+      (kept_pairs_.first.capacity() + stage_gradient_first_.capacity()) * sizeof(std::size_t) +
+      kept_pairs_.index.capacity() * sizeof(int) +
+      (kept_pairs_.fi.capacity() + kept_pairs_.fj.capacity()) * sizeof(double) +
       stage_gradient_index_.capacity() * sizeof(int) +
       (stage_gradient_weight_.capacity() + stage_gradient_inverse_.capacity()) * sizeof(double) +
       stage_gradient_corrected_.capacity();

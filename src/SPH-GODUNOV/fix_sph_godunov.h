@@ -193,6 +193,23 @@ class FixSPHGodunov : public Fix {
   void request_time_centring() { time_centring_requested_ = true; }
   /// p and c every step, ghosts included, from this style's equation of state
   void set_pressure_source(PressureSource *, const char *requester);
+  /// the style reads the kernel gradient factors F(r, s h_i), F(r, s h_j) of its pairs with
+  /// the mutual factor s (PairSPHBase::supported_pairs)
+  void request_pair_factors() { ++pair_factor_readers_; }
+
+  /// The pair factors of one density pass, kept where more than one pair loop reads them
+  /// between two density passes (two styles in hybrid/overlay, or the rkl2 stages): the first
+  /// loop fills them, the others read them (PairSPHBase::prepare_supported_pairs). Per atom of
+  /// the half list it was filled from, its pairs inside the supports, j, F_i, F_j.
+  struct KeptPairs {
+    bigint pass = -1;    // the density pass they belong to
+    NeighbourView list{0, nullptr, nullptr, nullptr};
+    std::vector<std::size_t> first;
+    std::vector<int> index;
+    std::vector<double> fi, fj;
+  };
+  bool keeps_pair_factors() const { return pair_factor_readers_ > 1 || viscous_substeps_; }
+  KeptPairs &kept_pairs() { return kept_pairs_; }
 
   /// the pair styles report their stability scales while they compute (min h^2/nu, min h/v_sig)
   void report_viscous_timescale(double h2_over_nu);
@@ -215,8 +232,6 @@ class FixSPHGodunov : public Fix {
   /// v, the velocity gradient when asked for (forwarded), the viscous pair styles, reverse
   /// comm; the results (owned atoms) in viscous_stage_force() and viscous_stage_energy_rate()
   void evaluate_viscous_rates();
-  /// true while evaluate_viscous_rates() runs the viscous styles
-  bool in_viscous_stage() const { return in_viscous_stage_; }
   /// the number of density passes so far: x, h, rho and the lists stay the same between
   /// two of them (the rkl2 stages run between them), so a value kept with this count is valid
   /// while the count is unchanged
@@ -262,6 +277,8 @@ class FixSPHGodunov : public Fix {
   // step (x, rho, h and the lists are the step's in all its stages): per atom of the full
   // list, its neighbours j inside the support with m_j/rho_j F_ij, and with `gradient
   // corrected` the inverse first moment (9 values) and whether the moment could be inverted
+  int pair_factor_readers_;    // the styles that read pair factors (request_pair_factors)
+  KeptPairs kept_pairs_;
   bigint stage_gradient_pass_;    // the density pass they belong to
   std::vector<std::size_t> stage_gradient_first_;
   std::vector<int> stage_gradient_index_;

@@ -109,6 +109,7 @@ void PairGodunovSPH::settings(int narg, char **arg)
 void PairGodunovSPH::add_requests(FixSPHGodunov &hub)
 {
   PairSPHHydroBase::add_requests(hub);
+  hub.request_pair_factors();
   if (order_ == 2) {
     hub.request_velocity_gradient(FixSPHGodunov::GradientForm::Symmetric,
                                   "Pair style godunov/sph");
@@ -184,6 +185,8 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
   const auto particle_mass = hub_->particle_masses();
   double signal_scale = std::numeric_limits<double>::infinity();
 
+  double **x = atom->x;
+  prepare_supported_pairs<Kernel>(s, h);
   const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
@@ -191,16 +194,17 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
     double force_i[3] = {0.0, 0.0, 0.0};
     double energy_rate_i = 0.0;
 
-    const int nneigh = kernel_gradients_of_neighbours<Kernel>(i, s, h);
-    const int *index = work_index_.data();
-    const double *factor_i = work_fi_.data(), *factor_j = work_fj_.data();
-    const double *separation = work_del_.data(), *distance_squared = work_rsq_.data();
-    for (int k = 0; k < nneigh; k++) {
-      const double fi = factor_i[k], fj = factor_j[k];
+    const SupportedPairs supported = supported_pairs<Kernel>(ii, i, s, h);
+    for (int k = 0; k < supported.n; k++) {
+      const double fi = supported.fi[k], fj = supported.fj[k];
       if (fi == 0.0 && fj == 0.0) continue;
-      const int j = index[k];
-      const double *del = &separation[3 * k];
-      const double r = std::sqrt(distance_squared[k]);
+      const int j = supported.index[k];
+      double del[3] = {0.0, 0.0, 0.0}, rsq = 0.0;
+      for (int b = 0; b < DIM; b++) {
+        del[b] = x[i][b] - x[j][b];
+        rsq += del[b] * del[b];
+      }
+      const double r = std::sqrt(rsq);
       if (r <= COINCIDENT_FRACTION * std::min(h[i], h[j])) {
         counts_[COINCIDENT] += 1.0;
         continue;

@@ -44,6 +44,7 @@ class PairSPHBase : public Pair, public FixSPHGodunov::Client {
   /// per-i neighbour buffers, filled by kernel_gradients_of_neighbours()
   std::vector<int> work_index_;
   std::vector<double> work_rsq_, work_h_, work_fi_, work_fj_, work_del_;
+  bool reading_kept_pairs_ = false;    // this pair loop reads the hub's kept pairs
 
   /// the half list of the pair terms: LAMMPS's, or the hub's trimmed one with lists support
   FixSPHGodunov::NeighbourView neighbour_pairs() const
@@ -90,6 +91,58 @@ class PairSPHBase : public Pair, public FixSPHGodunov::Client {
     Kernel::gradient_factors(work_rsq_.data(), n, s * h[i], work_fi_.data());
     Kernel::gradient_factors(work_rsq_.data(), work_h_.data(), n, work_fj_.data());
     return n;
+  }
+
+  /// The pairs of atom i, at position ii of neighbour_pairs(), inside the kernel supports,
+  /// with their gradient factors F(r, s h_i) and F(r, s h_j) (kernel_gradients_of_neighbours)
+  struct SupportedPairs {
+    int n;
+    const int *index;
+    const double *fi, *fj;
+  };
+  /// Call at the start of each pair loop that reads supported_pairs with the hub's mutual
+  /// factor s (and request_pair_factors in add_requests). Where the hub keeps pair factors,
+  /// the first loop after a density pass computes them for every pair and keeps them, and
+  /// the loops after it read them, as long as they walk the same list (LAMMPS gives the
+  /// sub-styles of a hybrid one list unless their type pairs differ); elsewhere each loop
+  /// computes its own (docs/design.md).
+  template <class Kernel> void prepare_supported_pairs(double s, const double *h)
+  {
+    reading_kept_pairs_ = false;
+    if (!hub_->keeps_pair_factors()) return;
+    FixSPHGodunov::KeptPairs &kept = hub_->kept_pairs();
+    const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
+    if (kept.pass == hub_->density_passes()) {
+      reading_kept_pairs_ = kept.list.inum == pairs.inum && kept.list.ilist == pairs.ilist &&
+          kept.list.firstneigh == pairs.firstneigh;
+      return;
+    }
+    kept.pass = hub_->density_passes();
+    kept.list = pairs;
+    kept.first.resize(pairs.inum + 1);
+    kept.index.clear();
+    kept.fi.clear();
+    kept.fj.clear();
+    for (int ii = 0; ii < pairs.inum; ++ii) {
+      kept.first[ii] = kept.index.size();
+      const int n = kernel_gradients_of_neighbours<Kernel, false>(pairs.ilist[ii], s, h);
+      kept.index.insert(kept.index.end(), work_index_.begin(), work_index_.begin() + n);
+      kept.fi.insert(kept.fi.end(), work_fi_.begin(), work_fi_.begin() + n);
+      kept.fj.insert(kept.fj.end(), work_fj_.begin(), work_fj_.begin() + n);
+    }
+    kept.first[pairs.inum] = kept.index.size();
+    reading_kept_pairs_ = true;
+  }
+  template <class Kernel> SupportedPairs supported_pairs(int ii, int i, double s, const double *h)
+  {
+    if (reading_kept_pairs_) {
+      const FixSPHGodunov::KeptPairs &kept = hub_->kept_pairs();
+      const std::size_t first = kept.first[ii];
+      return {static_cast<int>(kept.first[ii + 1] - first), kept.index.data() + first,
+              kept.fi.data() + first, kept.fj.data() + first};
+    }
+    const int n = kernel_gradients_of_neighbours<Kernel, false>(i, s, h);
+    return {n, work_index_.data(), work_fi_.data(), work_fj_.data()};
   }
 
   void allocate();

@@ -23,8 +23,7 @@ using namespace LAMMPS_NS;
 
 PairSPHViscousBase::PairSPHViscousBase(LAMMPS *lmp, const char *style) :
     PairSPHBase(lmp, style, "nu"), dynamic_(DynamicViscosity::Local), eta_(nullptr),
-    nu_variable_index_(-1), nu_(nullptr), nmax_(0), comm_stage_(CommStage::KinematicViscosity),
-    kept_pairs_pass_(-1)
+    nu_variable_index_(-1), nu_(nullptr), nmax_(0), comm_stage_(CommStage::KinematicViscosity)
 {
   comm_forward = 1;
   comm_reverse = 1;
@@ -243,7 +242,5 @@ void PairSPHViscousBase::read_viscosity_settings(FILE *fp)
 
 double PairSPHViscousBase::memory_usage()
 {
-  return 2.0 * nmax_ * sizeof(double) + kept_first_.capacity() * sizeof(std::size_t) +
-      kept_index_.capacity() * sizeof(int) +
-      (kept_fi_.capacity() + kept_fj_.capacity()) * sizeof(double);
+  return 2.0 * nmax_ * sizeof(double);
 }

@@ -60,45 +60,6 @@ class PairSPHViscousBase : public PairSPHBase {
     return {mean, mean};
   }
 
-  /// The pairs of atom i, at position ii of neighbour_pairs(), inside the kernel supports,
-  /// with their gradient factors F(r, s h_i) and F(r, s h_j) (kernel_gradients_of_neighbours)
-  struct SupportedPairs {
-    int n;
-    const int *index;
-    const double *fi, *fj;
-  };
-  /// Call at the start of each pair loop. In the rkl2 stages x, h and the lists stay those of
-  /// one density pass over the s stages of a step: the factors of every pair are computed at
-  /// the first stage and read at the others (docs/design.md); elsewhere nothing is kept.
-  template <class Kernel> void prepare_supported_pairs(double s, const double *h)
-  {
-    if (!hub_->in_viscous_stage() || kept_pairs_pass_ == hub_->density_passes()) return;
-    kept_pairs_pass_ = hub_->density_passes();
-    const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
-    kept_first_.resize(pairs.inum + 1);
-    kept_index_.clear();
-    kept_fi_.clear();
-    kept_fj_.clear();
-    for (int ii = 0; ii < pairs.inum; ++ii) {
-      kept_first_[ii] = kept_index_.size();
-      const int n = kernel_gradients_of_neighbours<Kernel, false>(pairs.ilist[ii], s, h);
-      kept_index_.insert(kept_index_.end(), work_index_.begin(), work_index_.begin() + n);
-      kept_fi_.insert(kept_fi_.end(), work_fi_.begin(), work_fi_.begin() + n);
-      kept_fj_.insert(kept_fj_.end(), work_fj_.begin(), work_fj_.begin() + n);
-    }
-    kept_first_[pairs.inum] = kept_index_.size();
-  }
-  template <class Kernel> SupportedPairs supported_pairs(int ii, int i, double s, const double *h)
-  {
-    if (hub_->in_viscous_stage()) {
-      const std::size_t first = kept_first_[ii];
-      return {static_cast<int>(kept_first_[ii + 1] - first), kept_index_.data() + first,
-              kept_fi_.data() + first, kept_fj_.data() + first};
-    }
-    const int n = kernel_gradients_of_neighbours<Kernel, false>(i, s, h);
-    return {n, work_index_.data(), work_fi_.data(), work_fj_.data()};
-  }
-
  private:
   enum class CommStage { KinematicViscosity, DynamicViscosity };
 
@@ -107,12 +68,6 @@ class PairSPHViscousBase : public PairSPHBase {
   double *nu_;                 // kinematic viscosity of owned and ghost atoms
   int nmax_;
   CommStage comm_stage_;
-
-  // the pairs kept over the rkl2 stages (prepare_supported_pairs)
-  bigint kept_pairs_pass_;    // the hub's density pass they belong to
-  std::vector<std::size_t> kept_first_;
-  std::vector<int> kept_index_;
-  std::vector<double> kept_fi_, kept_fj_;
 
   void check_parameter(double value, const char *text) override;
   const char *material_column() const override { return "nu"; }

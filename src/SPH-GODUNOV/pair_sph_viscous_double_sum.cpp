@@ -97,6 +97,7 @@ void PairSPHViscousDoubleSum::settings(int narg, char **arg)
 
 void PairSPHViscousDoubleSum::add_requests(FixSPHGodunov &hub)
 {
+  hub.request_pair_factors();
   hub.request_velocity_gradient(static_cast<FixSPHGodunov::GradientForm>(gradient_form_),
                                 "Pair style sph/viscous/double-sum");
 }

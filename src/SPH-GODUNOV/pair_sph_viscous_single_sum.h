@@ -25,7 +25,8 @@ class PairSPHViscousSingleSum : public PairSPHViscousBase {
   PairSPHViscousSingleSum(class LAMMPS *);
   void compute(int, int) override;
   void settings(int, char **) override;
-  void add_requests(FixSPHGodunov &) override {}    // density and h only, which the hub always has
+  /// density and h, which the hub always has, and the pair factors
+  void add_requests(FixSPHGodunov &hub) override { hub.request_pair_factors(); }
   void write_restart_settings(FILE *fp) override { write_viscosity_settings(fp); }
   void read_restart_settings(FILE *fp) override { read_viscosity_settings(fp); }
 
