@@ -273,12 +273,12 @@ class FixSPHGodunov : public Fix {
   double **stage_force_;       // forces and de/dt of the viscous stages (owned + ghost)
   double *stage_energy_rate_;
   int nmax_stage_;
+  int pair_factor_readers_;    // the styles that read pair factors (request_pair_factors)
+  KeptPairs kept_pairs_;
   // the velocity-gradient pass of the viscous stages keeps its pairs from the first stage of a
   // step (x, rho, h and the lists are the step's in all its stages): per atom of the full
   // list, its neighbours j inside the support with m_j/rho_j F_ij, and with `gradient
   // corrected` the inverse first moment (9 values) and whether the moment could be inverted
-  int pair_factor_readers_;    // the styles that read pair factors (request_pair_factors)
-  KeptPairs kept_pairs_;
   bigint stage_gradient_pass_;    // the density pass they belong to
   std::vector<std::size_t> stage_gradient_first_;
   std::vector<int> stage_gradient_index_;
