@@ -32,11 +32,11 @@ def expect_error(lmp, commands, message):
 
 
 def lattice_commands(n, *, eta=1.0, kernel="gaussian", mutual=True, dims=2, margin=1.02,
-                     cross=None, lists="cutoff"):
+                     cross=None, lists="cutoff", types=1):
     """Input commands for particles at the cell centres (spacing 1/n, rho = 1) of a periodic box
-    of 1 x 1 (x 1), or 1 x (cross/n)^(d-1), and fix sph/godunov with the neighbour radius of the
-    mutually smoothed kernel times margin; lists support reads the particles as atom_style
-    sphere (each of mass dx^d)."""
+    of 1 x 1 (x 1), or 1 x (cross/n)^(d-1), all of type 1 in a box of that many types, and fix
+    sph/godunov with the neighbour radius of the mutually smoothed kernel times margin; lists
+    support reads the particles as atom_style sphere (each of mass dx^d)."""
     dx = 1.0 / n
     support = 3.0 if kernel == "gaussian" else 2.0
     rc = support * (np.sqrt(2.0) if mutual else 1.0) * eta * dx * margin
@@ -49,9 +49,9 @@ def lattice_commands(n, *, eta=1.0, kernel="gaussian", mutual=True, dims=2, marg
         comm_modify vel yes
         lattice {'sq' if dims == 2 else 'sc'} {1.0 / dx ** dims} origin 0.5 0.5 {0.0 if dims == 2 else 0.5}
         region box block 0 1 0 {side} {'-0.5 0.5' if dims == 2 else f'0 {side}'} units box
-        create_box 1 box
+        create_box {types} box
         create_atoms 1 box
-        {f'mass 1 {dx ** dims}' if lists == 'cutoff' else f'set type 1 mass {dx ** dims}'}
+        {f'mass * {dx ** dims}' if lists == 'cutoff' else f'set type 1 mass {dx ** dims}'}
         neighbor {0.3 * dx} bin
         fix sph all sph/godunov cutoff {rc} eta {eta} kernel {kernel} mutual {'yes' if mutual else 'no'} lists {lists}
     """

@@ -363,26 +363,12 @@ def overlay_flow(order, viscous_pairs):
     """x and v, by atom ID, after 10 steps of GSPH and the double sum in hybrid/overlay (in
     this order of the sub-styles) on a disordered periodic lattice of two types, the viscosity
     given to these type pairs."""
-    n = 24
-    dx = 1.0 / n
     styles = {"hydro": "godunov/sph order 2", "viscous": "sph/viscous/double-sum"}
     instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     try:
-        instance.commands_string(f"""
-            units lj
-            dimension 2
-            boundary p p p
-            atom_style atomic
-            comm_modify vel yes
-            lattice sq {n * n} origin 0.5 0.5 0.0
-            region box block 0 1 0 1 -0.5 0.5 units box
-            create_box 2 box
-            create_atoms 1 box
+        instance.commands_string(lattice_commands(24, margin=1.1, types=2) + f"""
             region left block 0 0.5 INF INF INF INF units box
             set region left type 2
-            mass * {dx * dx}
-            neighbor {0.3 * dx} bin
-            fix sph all sph/godunov cutoff {3.0 * np.sqrt(2.0) * dx * 1.1}
             displace_atoms all random 0.003 0.003 0 71 units box
             variable vx atom 0.3*sin(2*PI*y)+normal(0,0.05,4928)
             variable vy atom normal(0,0.05,8271)
