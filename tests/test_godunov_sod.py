@@ -47,6 +47,8 @@ def run_sod(folder, n, scheme, extra=()):
 #          n = 100   1.705e-2    5.221e-2    1.948e-2
 #   gsph1  n =  50   3.627e-2    9.569e-2    4.448e-2    (solver hllc)
 #          n = 100   2.576e-2    6.159e-2    2.785e-2
+#   gsph2  n =  50   2.473e-2    9.381e-2    2.924e-2    (shock no)
+#          n = 100   1.727e-2    5.584e-2    1.918e-2
 # thresholds 2% above. HLLC's star state averages a rarefaction (tests/unit: p* 20% low on the
 # Sod states), but the pairs of a resolved tube see weak jumps, where it is within 4%: its L1
 # errors are those of the exact solver to 5%.
@@ -62,6 +64,8 @@ MEASURED = {
     ("gsph2hllc", 100): (1.705e-2, 5.221e-2, 1.948e-2),
     ("gsph1hllc", 50): (3.627e-2, 9.569e-2, 4.448e-2),
     ("gsph1hllc", 100): (2.576e-2, 6.159e-2, 2.785e-2),
+    ("gsph2noshock", 50): (2.473e-2, 9.381e-2, 2.924e-2),
+    ("gsph2noshock", 100): (1.727e-2, 5.584e-2, 1.918e-2),
 }
 
 
@@ -81,7 +85,7 @@ def test_sod_l1_errors(sod_runs, key):
 
 
 @pytest.mark.parametrize("scheme", ["gsph1", "gsph2", "gsph2cubic", "gsph2minmod", "sph",
-                                    "gsph2hllc", "gsph1hllc"])
+                                    "gsph2hllc", "gsph1hllc", "gsph2noshock"])
 def test_sod_errors_fall_with_resolution(sod_runs, scheme):
     coarse = l1_errors(sod_runs[(scheme, 50)][0], 0.15)
     fine = l1_errors(sod_runs[(scheme, 100)][0], 0.15)
@@ -141,10 +145,15 @@ def test_cubic_volume_keeps_the_transverse_symmetry(sod_runs):
 
 
 def test_sod_safeguards_stay_quiet(sod_runs):
-    _, thermo = sod_runs[("gsph2", 100)]
-    not_converged, vacuum, floored, first_order = thermo["safeguards"]
-    assert not_converged == 0 and vacuum == 0 and floored == 0
-    assert first_order >= 0
+    # the Riemann solver converges, opens no vacuum and floors no pressure; the pairs solved at
+    # first order in the last step are those of the shock switch (approaching faster than
+    # c/3: measured 4048 at n = 100) and, without it (shock no), only the reconstructions that
+    # came out with rho or p <= 0 (measured 80)
+    for scheme, most, least in (("gsph2", 4500, 3500), ("gsph2noshock", 120, 40)):
+        _, thermo = sod_runs[(scheme, 100)]
+        not_converged, vacuum, floored, first_order = thermo["safeguards"]
+        assert not_converged == 0 and vacuum == 0 and floored == 0
+        assert least < first_order < most, (scheme, first_order)
 
 
 def test_123_problem_stays_physical(tmp_path):

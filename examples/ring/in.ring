@@ -10,6 +10,7 @@
 #          [-var viscous double-sum|single-sum|none] [-var hcap 0.06] [-var tauend 0.168]
 #          [-var vopts "zigzag 0.1"] [-var order 1] [-var cs 0.03] [-var cvisc 0.03]
 #          [-var rkl2 8 -var cvisc 0.5] [-var soften 0.05] [-var cacc 0.1] [-var external euler] [-var lists cutoff]
+#          [-var shock no]
 #          [-var margin 0.1]
 #   about 1.5 minutes on one core to tau = 0.168 (docs/disc.md gives what it shows)
 
@@ -19,6 +20,8 @@ variable data    index ring.data  # the particles, from python -m sphgodunov.dis
 variable cs      index 0.01       # isothermal sound speed (make the data with the same --cs)
 variable viscous index double-sum # double-sum (the paper), single-sum, or none (the nu = 0 control)
 variable order   index 2          # GSPH order
+variable shock   index yes        # order 2: first order for pairs that approach faster than c/3
+                                  # (yes, Inutsuka 2002) or never (no: docs/disc.md)
 variable hcap    index 0.06       # the largest h the neighbour cutoff covers (99% of the particles
                                   # at tau = 0.016); the sparse tails beyond it keep h = hcap
 variable accrete index 0.2        # particles inside this radius go to the central mass
@@ -60,12 +63,12 @@ fix             sph all sph/godunov cutoff ${rc} eta ${eta} hcap yes lists ${lis
 # the pair styles of the chosen viscosity (labels: LAMMPS's if compares no strings with '-')
 jump            SELF pair_${viscous}
 label           pair_none
-pair_style      godunov/sph isothermal ${cs} order ${order}
+pair_style      godunov/sph isothermal ${cs} order ${order} shock ${shock}
 pair_coeff      * *
 jump            SELF pair_done
 label           pair_double-sum
 label           pair_single-sum
-pair_style      hybrid/overlay godunov/sph isothermal ${cs} order ${order} sph/viscous/${viscous} ${vopts}
+pair_style      hybrid/overlay godunov/sph isothermal ${cs} order ${order} shock ${shock} sph/viscous/${viscous} ${vopts}
 pair_coeff      * * godunov/sph
 pair_coeff      * * sph/viscous/${viscous} ${nu}
 label           pair_done

@@ -33,7 +33,8 @@ static constexpr double COINCIDENT_FRACTION = 1.0e-10;
 
 PairGodunovSPH::PairGodunovSPH(LAMMPS *lmp) :
     PairSPHHydroBase(lmp, "godunov/sph"), order_(2), limiter_(SlopeLimiter::Inutsuka),
-    solver_(SPHGodunov::RiemannSolverKind::Exact), volume_(VolumeInterpolation::Linear),
+    shock_switch_(true), solver_(SPHGodunov::RiemannSolverKind::Exact),
+    volume_(VolumeInterpolation::Linear),
     tolerance_(1.0e-6), max_iterations_(40), counts_{0.0, 0.0, 0.0, 0.0, 0.0}
 {
   nextra = NSAFEGUARDS;
@@ -72,6 +73,10 @@ void PairGodunovSPH::settings(int narg, char **arg)
         error->all(FLERR,
                    "Pair style godunov/sph limiter must be inutsuka, pairwise or minmod, not {}",
                    value);
+    } else if (key == "shock") {
+      if (value != "yes" && value != "no")
+        error->all(FLERR, "Pair style godunov/sph shock must be yes or no, not {}", value);
+      shock_switch_ = value == "yes";
     } else if (key == "solver") {
       if (value == "exact")
         solver_ = SPHGodunov::RiemannSolverKind::Exact;
@@ -182,6 +187,7 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
   const double half_dt = 0.5 * hub_->centring_timestep();
   const bool cubic = volume_ == VolumeInterpolation::Cubic;
   const int *type = atom->type;
+  const bool shock_switch = shock_switch_;
   const auto particle_mass = hub_->particle_masses();
   double signal_scale = std::numeric_limits<double>::infinity();
 
@@ -247,7 +253,7 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
         } else {
           SPHGodunov::inutsuka_velocity_slopes(slope_v_i, slope_v_j, r, c[i] + c[j]);
         }
-        if (std::min(c[i], c[j]) >= 3.0 * (vL - vR)) {
+        if (!shock_switch || std::min(c[i], c[j]) >= 3.0 * (vL - vR)) {
           // time-centred states at the interface s* = 0
           const double to_left = 0.5 * r - c[j] * half_dt;
           const double to_right = 0.5 * r - c[i] * half_dt;
@@ -316,22 +322,22 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
 
 void PairGodunovSPH::write_restart_settings(FILE *fp)
 {
-  int ints[5] = {order_, static_cast<int>(volume_), max_iterations_, static_cast<int>(limiter_),
-                 static_cast<int>(solver_)};
+  int ints[6] = {order_, static_cast<int>(volume_), max_iterations_, static_cast<int>(limiter_),
+                 static_cast<int>(solver_), shock_switch_ ? 1 : 0};
   double reals[2] = {tolerance_, isothermal_cs_};
-  fwrite(ints, sizeof(int), 5, fp);
+  fwrite(ints, sizeof(int), 6, fp);
   fwrite(reals, sizeof(double), 2, fp);
 }
 
 void PairGodunovSPH::read_restart_settings(FILE *fp)
 {
-  int ints[5];
+  int ints[6];
   double reals[2];
   if (comm->me == 0) {
-    utils::sfread(FLERR, ints, sizeof(int), 5, fp, nullptr, error);
+    utils::sfread(FLERR, ints, sizeof(int), 6, fp, nullptr, error);
     utils::sfread(FLERR, reals, sizeof(double), 2, fp, nullptr, error);
   }
-  MPI_Bcast(ints, 5, MPI_INT, 0, world);
+  MPI_Bcast(ints, 6, MPI_INT, 0, world);
   MPI_Bcast(reals, 2, MPI_DOUBLE, 0, world);
   tolerance_ = reals[0];
   isothermal_cs_ = reals[1];
@@ -340,4 +346,5 @@ void PairGodunovSPH::read_restart_settings(FILE *fp)
   max_iterations_ = ints[2];
   limiter_ = static_cast<SlopeLimiter>(ints[3]);
   solver_ = static_cast<SPHGodunov::RiemannSolverKind>(ints[4]);
+  shock_switch_ = ints[5] != 0;
 }

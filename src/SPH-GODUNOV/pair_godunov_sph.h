@@ -37,6 +37,7 @@ class PairGodunovSPH : public PairSPHHydroBase {
 
   int order_;                            // 1: particle states, 2: reconstructed states
   SPHGodunov::SlopeLimiter limiter_;
+  bool shock_switch_;    // first order for a pair that approaches faster than min(c)/3
   SPHGodunov::RiemannSolverKind solver_;    // exact (iterative) or hllc
   SPHGodunov::VolumeInterpolation volume_;
   double tolerance_;                     // relative tolerance of the Riemann iteration
