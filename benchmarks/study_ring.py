@@ -1,15 +1,16 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Study (not a test): error against wall time on the viscous ring (examples/ring, Sec. 5,
 nu = 3e-3, from tau = 0.016 to 0.054), the explicit viscous step against RKL2
-super-time-stepping, over a factor 8 in particle spacing (1600 to 102400 particles), one rank,
-interleaved in one invocation. The reference is the full axisymmetric equations on 800 annuli
-(sphgodunov.axisymmetric): eq. (42) is their thin-ring limit and lies 7% above them at the
-peak here (docs/disc.md), a model error that no resolution removes. Errors, in units of eq.
-(42)'s peak, over the ring (where the reference exceeds a tenth of its peak): the rms of every
-particle's Sigma (d_rho) about the reference, that of the radial median profile at the
-particles (the ring's means) and the azimuthal scatter about that median. The cutoff's hcap follows the
-resolution (0.06 at 10410 particles, as sqrt(10410/N)), so that it covers the same 99% of the
-particles. Writes a Markdown table and docs/figures/ring_pareto.png.
+super-time-stepping (with and without GSPH's shock switch), over a factor 8 in particle
+spacing (1600 to 102400 particles), one rank, interleaved in one invocation. The reference is
+the full axisymmetric equations on 800 annuli (sphgodunov.axisymmetric): eq. (42) is their
+thin-ring limit and lies 7% above them at the peak here (docs/disc.md), a model error that no
+resolution removes. Errors, in units of eq. (42)'s peak, over the ring (where the reference
+exceeds a tenth of its peak): the rms of every particle's Sigma (d_rho) about the reference,
+that of the radial median profile at the particles (the ring's means) and the azimuthal
+scatter about that median. The cutoff's hcap follows the resolution (0.06 at 10410 particles,
+as sqrt(10410/N)), so that it covers the same 99% of the particles. Writes a Markdown table
+and docs/figures/ring_pareto.png.
 
 usage: python benchmarks/study_ring.py [--sizes 1600 6400 25600 102400] [--repeat 3]
                                        [--explicit-max 25600] [--out DIR] [--rows FILE]
@@ -33,6 +34,7 @@ NU, TAU = 3e-3, 0.054
 SETTINGS = {
     "explicit viscous step (cvisc 0.125)": {"rkl2": 0, "cvisc": 0.125},
     "rkl2 8 (cvisc 0.5)": {"rkl2": 8, "cvisc": 0.5},
+    "rkl2 8, shock no": {"rkl2": 8, "cvisc": 0.5, "shock": "no"},
 }
 
 
@@ -46,8 +48,8 @@ def errors_against(snap, r_ref, sigma_ref):
     r, sigma = snap["r"][ring], snap["d_rho"][ring]
     median_at = np.interp(r, *radial_profile(snap["r"], snap["d_rho"]))
     rms = lambda values: float(np.sqrt(np.mean(values ** 2)) / peak)
-    return {"error": rms(sigma - reference_at(r)), "error_profile": rms(median_at - reference_at(r)),
-            "scatter": rms(sigma - median_at)}
+    return {"error": rms(sigma - reference_at(r)),
+            "error_profile": rms(median_at - reference_at(r)), "scatter": rms(sigma - median_at)}
 
 
 def run(name, particles, reference):

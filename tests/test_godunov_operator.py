@@ -76,7 +76,8 @@ def test_isothermal_option_skips_the_energy_equation(lmp):
 @pytest.mark.parametrize("pair", ["godunov/sph order 1", "godunov/sph order 1 isothermal 0.7",
                                   "sph/standard alpha 0.5", "godunov/sph order 2 tolerance 1e-8",
                                   "godunov/sph order 2 limiter pairwise volume cubic",
-                                  "godunov/sph order 2 limiter minmod"])
+                                  "godunov/sph order 2 limiter minmod",
+                                  "godunov/sph order 2 shock no limiter minmod"])
 def test_hydro_restart_continues_like_one_run(tmp_path, pair):
     from lammps import lammps
 
