@@ -116,3 +116,62 @@ def test_hydro_restart_continues_like_one_run(tmp_path, pair):
     assert np.abs(per_atom(second, "v") - reference[0]).max() < 1e-15
     assert np.abs(per_atom(second, "d_u") - reference[1]).max() < 1e-15
     second.close()
+
+
+def disordered_shear_forces(earlier, pair, coeff="* * 1.4"):
+    """The accelerations and energy rates of `pair` on a disordered shear, after the lines
+    `earlier` (a pair_style line of the same style with other keywords, or nothing)."""
+    from lammps import lammps
+    lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    lmp.command("variable vx atom 0.2*sin(2*PI*y)")
+    dx = periodic_lattice(lmp, 16, eta=1.2, margin=1.3)
+    lmp.commands_string(f"""
+        displace_atoms all random {0.2 * dx} {0.2 * dx} 0 4471 units box
+        velocity all set v_vx 0.1 0 units box
+        set group all d_u 2.5
+        {earlier}
+        pair_style {pair}
+        pair_coeff {coeff}
+        run 0
+    """)
+    result = per_atom(lmp, "f"), energy_rate(lmp)
+    lmp.close()
+    return result
+
+
+@pytest.mark.parametrize("pair, options", [
+    ("godunov/sph", "order 1 limiter minmod shock no solver hllc volume cubic tolerance 1e-3"),
+    ("godunov/sph", "isothermal 0.7"),
+    ("sph/standard", "alpha 0.3 beta 0.5")])
+def test_repeated_pair_style_line_starts_from_the_defaults(pair, options):
+    """`pair_style X options` then `pair_style X` is X with its defaults, as LAMMPS's styles
+    do: the same accelerations and energy rates, to the last bit, as a fresh `pair_style X`
+    (before the reset, the second line kept the first's keywords: order 1, the isothermal gas)."""
+    coeff = "* *" if "isothermal" in options else "* * 1.4"
+    fresh_force, fresh_rate = disordered_shear_forces("", pair)
+    force, rate = disordered_shear_forces(f"pair_style {pair} {options}\npair_coeff {coeff}", pair)
+    assert np.array_equal(force, fresh_force)
+    assert np.array_equal(rate, fresh_rate)
+    assert np.abs(fresh_rate).max() > 0.0
+
+
+def test_isothermal_line_after_an_ideal_gas_keeps_no_gamma():
+    # ideal gas, then the same style isothermal without pair_coeff: every type's sound speed is
+    # the keyword's, and the forces are those of a fresh isothermal line, to the last bit
+    fresh = disordered_shear_forces("", "godunov/sph isothermal 0.7", coeff="* *")
+    from lammps import lammps
+    lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    lmp.command("variable vx atom 0.2*sin(2*PI*y)")
+    dx = periodic_lattice(lmp, 16, eta=1.2, margin=1.3)
+    lmp.commands_string(f"""
+        displace_atoms all random {0.2 * dx} {0.2 * dx} 0 4471 units box
+        velocity all set v_vx 0.1 0 units box
+        set group all d_u 2.5
+        pair_style godunov/sph
+        pair_coeff * * 1.4
+        pair_style godunov/sph isothermal 0.7
+        run 0
+    """)
+    assert np.array_equal(per_atom(lmp, "f"), fresh[0])
+    assert np.abs(energy_rate(lmp)).max() == 0.0
+    lmp.close()

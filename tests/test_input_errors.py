@@ -129,6 +129,9 @@ ERRORS = [
     ("hub", "pair_style godunov/sph isothermal -1", "isothermal sound speed must be > 0, not -1"),
     ("hub", "pair_style godunov/sph\npair_coeff * * 0.9", "gamma must be > 1, not 0.9"),
     ("hub", "pair_style godunov/sph\npair_coeff * *", "takes I J gamma, got 2 arguments"),
+    # a second line without isothermal: the kept sound speeds are no gammas
+    ("hub", "pair_style godunov/sph isothermal 0.7\npair_coeff * *\npair_style godunov/sph\nrun 0",
+     "All pair coeffs are not set"),
     ("hub", "pair_style godunov/sph speed 2", "Unknown pair style godunov/sph keyword: speed"),
     ("hub", "pair_style sph/standard alpha -1", "alpha must be >= 0, not -1"),
     ("hub", "pair_style sph/standard gamma 1.4", "Unknown pair style sph/standard keyword: gamma"),

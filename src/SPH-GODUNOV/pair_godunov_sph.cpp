@@ -32,11 +32,9 @@ static constexpr double COINCIDENT_FRACTION = 1.0e-10;
 /* ---------------------------------------------------------------------- */
 
 PairGodunovSPH::PairGodunovSPH(LAMMPS *lmp) :
-    PairSPHHydroBase(lmp, "godunov/sph"), order_(2), limiter_(SlopeLimiter::Inutsuka),
-    shock_switch_(true), solver_(SPHGodunov::RiemannSolverKind::Exact),
-    volume_(VolumeInterpolation::Linear),
-    tolerance_(1.0e-6), max_iterations_(40), counts_{0.0, 0.0, 0.0, 0.0, 0.0}
+    PairSPHHydroBase(lmp, "godunov/sph"), counts_{0.0, 0.0, 0.0, 0.0, 0.0}
 {
+  reset_settings();
   nextra = NSAFEGUARDS;
   pvector = new double[nextra];
   for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
@@ -47,12 +45,26 @@ PairGodunovSPH::~PairGodunovSPH()
   delete[] pvector;
 }
 
+void PairGodunovSPH::reset_settings()
+{
+  order_ = 2;
+  limiter_ = SlopeLimiter::Inutsuka;
+  shock_switch_ = true;
+  solver_ = SPHGodunov::RiemannSolverKind::Exact;
+  volume_ = VolumeInterpolation::Linear;
+  tolerance_ = 1.0e-6;
+  max_iterations_ = 40;
+}
+
 /* ----------------------------------------------------------------------
-   pair_style godunov/sph keyword value ...
+   pair_style godunov/sph keyword value ...: every keyword not given takes
+   its default, also on a second pair_style line of this style
 ------------------------------------------------------------------------- */
 
 void PairGodunovSPH::settings(int narg, char **arg)
 {
+  reset_settings();
+  begin_common_settings();
   int iarg = 0;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -107,6 +119,7 @@ void PairGodunovSPH::settings(int narg, char **arg)
     }
     iarg += 2;
   }
+  end_common_settings();
 }
 
 /* ---------------------------------------------------------------------- */

@@ -44,6 +44,8 @@ class PairGodunovSPH : public PairSPHHydroBase {
   int max_iterations_;
   double counts_[NSAFEGUARDS];
 
+  void reset_settings();    // the defaults of every keyword
+
   template <class Kernel, bool SECOND_ORDER, bool ENERGY, SPHGodunov::SlopeLimiter LIMITER>
   void add_hydro_forces(const Kernel &);
   template <class Kernel, bool ENERGY> void add_second_order_forces(const Kernel &);

@@ -28,6 +28,23 @@ bool PairSPHHydroBase::parse_common_keyword(const std::string &key, const std::s
   return true;
 }
 
+void PairSPHHydroBase::begin_common_settings()
+{
+  was_isothermal_ = isothermal_cs_ > 0.0;
+  isothermal_cs_ = 0.0;
+}
+
+void PairSPHHydroBase::end_common_settings()
+{
+  if (!allocated || !was_isothermal_ || isothermal_cs_ > 0.0) return;
+  // the kept values are sound speeds: Pair::init stops with "All pair coeffs are not set"
+  // unless pair_coeff gives the gammas after this line
+  for (int i = 1; i <= atom->ntypes; i++) {
+    type_parameter_[i] = 0.0;
+    for (int j = i; j <= atom->ntypes; j++) setflag[i][j] = 0;
+  }
+}
+
 void PairSPHHydroBase::check_parameter(double value, const char *text)
 {
   if (isothermal_cs_ > 0.0 && value <= 0.0)

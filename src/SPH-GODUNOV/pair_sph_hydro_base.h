@@ -24,6 +24,7 @@ class PairSPHHydroBase : public PairSPHBase, public FixSPHGodunov::PressureSourc
 
  protected:
   double isothermal_cs_;    // > 0: isothermal gas with this sound speed, no energy equation
+  bool was_isothermal_ = false;    // the previous line's gas, while settings() runs
 
   /// the per-type parameter: gamma of an ideal gas, or the isothermal sound speed, which
   /// `pair_coeff * *` sets to the value of the isothermal keyword for every type
@@ -33,6 +34,12 @@ class PairSPHHydroBase : public PairSPHBase, public FixSPHGodunov::PressureSourc
   const char *material_column() const override { return isothermal_cs_ > 0.0 ? "c_s" : "gamma"; }
   /// parses `isothermal cs`; returns false for keys it does not know
   bool parse_common_keyword(const std::string &key, const std::string &value);
+  /// Call at the start and at the end of settings(): a pair_style line starts from the
+  /// defaults (an ideal gas), as LAMMPS's styles do. A line of the same style keeps the
+  /// pair_coeff values, except where it turns an isothermal gas into an ideal one: its values
+  /// were sound speeds, so pair_coeff must then give the gammas again.
+  void begin_common_settings();
+  void end_common_settings();
   const double *gamma() const { return type_parameter_; }
 };
 

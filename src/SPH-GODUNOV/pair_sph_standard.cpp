@@ -18,12 +18,15 @@
 using namespace LAMMPS_NS;
 
 PairSPHStandard::PairSPHStandard(LAMMPS *lmp) :
-    PairSPHHydroBase(lmp, "sph/standard"), alpha_(1.0), beta_(2.0)
+    PairSPHHydroBase(lmp, "sph/standard"), alpha_(1.0), beta_(2.0)    // as in settings()
 {
 }
 
 void PairSPHStandard::settings(int narg, char **arg)
 {
+  alpha_ = 1.0;    // the defaults, also on a second pair_style line of this style
+  beta_ = 2.0;
+  begin_common_settings();
   int iarg = 0;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -39,6 +42,7 @@ void PairSPHStandard::settings(int narg, char **arg)
     }
     iarg += 2;
   }
+  end_common_settings();
 }
 
 void PairSPHStandard::compute(int eflag, int vflag)
