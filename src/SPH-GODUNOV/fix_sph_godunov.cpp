@@ -43,7 +43,7 @@ static constexpr int GRADIENT_COMPONENTS = 9;
 
 FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kernel_(KernelKind::Gaussian), cutoff_(0.0), eta_(1.0),
-    mutual_factor_(std::sqrt(2.0)), htol_(1.0e-6), hiter_max_(50), frozen_groupbit_(0), hcap_(false),
+    mutual_factor_(std::sqrt(2.0)), htol_(1.0e-6), hiter_max_(50), frozen_groupbit_(0), hcap_(false), fixed_h_(0.0),
     support_lists_(false), margin_(0.05), half_least_reach_(0.0), lists_before_h_(false),
     index_rho_(-1), index_u_(-1), index_h_(-1), sph_force_(nullptr), energy_rate_(nullptr),
     velocity_gradient_(nullptr), density_gradient_(nullptr), pressure_gradient_(nullptr),
@@ -56,7 +56,8 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     stage_gradient_pass_(-1),
     pressure_source_(nullptr), planner_(nullptr), nmax_(0), nmax_velocity_gradient_(0),
     nmax_density_gradient_(0), nmax_pressure_gradient_(0), nmax_hydro_(0),
-    comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), viscous_scale_local_(0.0),
+    comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), half_list_(nullptr), half_request_(nullptr),
+    viscous_scale_local_(0.0),
     signal_scale_local_(0.0), last_iterations_(0), last_passes_(0), last_iterated_(0),
     last_capped_(0), last_outgrown_(0), last_near_reach_(0), centring_dt_(0.0)
 {
@@ -92,6 +93,9 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
       if (hiter_max_ < 1) error->all(FLERR, "Fix sph/godunov hiter must be >= 1, not {}", value);
     } else if (key == "hcap") {
       hcap_ = utils::logical(FLERR, value, false, lmp);
+    } else if (key == "hfixed") {
+      fixed_h_ = utils::numeric(FLERR, value, false, lmp);
+      if (fixed_h_ <= 0.0) error->all(FLERR, "Fix sph/godunov hfixed must be > 0, not {}", value);
     } else if (key == "lists") {
       if (strcmp(value, "support") == 0)
         support_lists_ = true;
@@ -109,6 +113,18 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     iarg += 2;
   }
   if (cutoff_ <= 0.0) error->all(FLERR, "Fix sph/godunov requires the cutoff keyword");
+  if (fixed_h_ > 0.0 && support_lists_)
+    error->all(FLERR, "Fix sph/godunov hfixed {} and lists support do not combine: lists support "
+               "follows each atom's adaptive h; use lists cutoff", fixed_h_);
+  if (fixed_h_ > 0.0) {
+    double support = 0.0;
+    SPHGodunov::with_kernel(kernel_, domain->dimension,
+                            [&](auto kernel) { support = decltype(kernel)::support; });
+    if (fixed_h_ * support * mutual_factor_ > cutoff_)
+      error->all(FLERR, "Fix sph/godunov hfixed {} needs a kernel support of {} > cutoff {}; "
+                 "raise the cutoff of fix sph/godunov", fixed_h_,
+                 fixed_h_ * support * mutual_factor_, cutoff_);
+  }
 
   // A particle alone in its kernel has rho = m W(0, h) = m w0 / h^d, so h = eta (m/rho)^(1/d)
   // maps h to eta w0^(-1/d) h: below eta = w0^(1/d) every h shrinks towards 0 before the
@@ -311,6 +327,8 @@ void FixSPHGodunov::init()
     neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_NEWTON_OFF);
   else
     neighbor->add_request(this, NeighConst::REQ_FULL);
+  // hfixed: the density is one sum over pairs, each visited once
+  half_request_ = fixed_h_ > 0.0 ? neighbor->add_request(this, NeighConst::REQ_DEFAULT) : nullptr;
 }
 
 /* ----------------------------------------------------------------------
@@ -374,7 +392,8 @@ void FixSPHGodunov::collect_requests()
 
 void FixSPHGodunov::init_list(int, NeighList *ptr)
 {
-  list_ = ptr;
+  // a list's index is that of the request it was made for
+  (half_request_ && neighbor->requests[ptr->index] == half_request_ ? half_list_ : list_) = ptr;
 }
 
 /* ----------------------------------------------------------------------
@@ -777,6 +796,10 @@ void FixSPHGodunov::pre_reverse(int, int)
 
 template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel)
 {
+  if (fixed_h_ > 0.0) {
+    compute_fixed_h_density(kernel);
+    return;
+  }
   double **x = atom->x;
   int *mask = atom->mask;
   double *rho = density();
@@ -904,6 +927,73 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
   last_capped_ = capped;
   last_outgrown_ = outgrown;
   last_near_reach_ = near_reach;
+}
+
+/* ----------------------------------------------------------------------
+   hfixed: rho_i = sum_j m_j W(|x_i - x_j|, H) with the one H of every atom
+   (eq. (3) at a fixed h, as in Morris et al. 1997 and LAMMPS's SPH package):
+   one sum over the half list, no iteration. W_ij = W_ji, so each pair's
+   kernel value adds to both atoms; the sums of ghosts go to their owners
+   (newton on). Atoms that keep their density take h = H too.
+------------------------------------------------------------------------- */
+
+template <class Kernel> void FixSPHGodunov::compute_fixed_h_density(const Kernel &kernel)
+{
+  double **x = atom->x;
+  int *mask = atom->mask;
+  double *rho = density();
+  double *h = smoothing_length();
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double limit = Kernel::support * Kernel::support * fixed_h_ * fixed_h_;
+  const auto mass = particle_masses();
+  density_sum_.assign(nlocal + atom->nghost, 0.0);
+  double *sum = density_sum_.data();
+
+  for (int ii = 0; ii < half_list_->inum; ++ii) {
+    const int i = half_list_->ilist[ii];
+    const double *xi = x[i];
+    const int *jlist = half_list_->firstneigh[i];
+    const int jnum = half_list_->numneigh[i];
+    reserve_work(jnum);
+    int ninside = 0;
+    for (int jj = 0; jj < jnum; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      double rsq = 0.0;
+      for (int b = 0; b < Kernel::dimension; ++b) rsq += (xi[b] - x[j][b]) * (xi[b] - x[j][b]);
+      if (rsq >= limit) continue;
+      work_rsq_[ninside] = rsq;
+      work_index_[ninside++] = j;
+    }
+    Kernel::values(work_rsq_.data(), ninside, fixed_h_, work_kernel_.data());
+    const double mi = mass(i);
+    double sum_i = 0.0;
+    for (int k = 0; k < ninside; ++k) {
+      const int j = work_index_[k];
+      sum_i += mass(j) * work_kernel_[k];
+      if (newton_pair || j < nlocal) sum[j] += mi * work_kernel_[k];
+    }
+    sum[i] += sum_i;
+  }
+  if (newton_pair) {
+    comm_stage_ = CommStage::DensitySums;
+    comm->reverse_comm(this, 1);
+  }
+
+  const double self = kernel.value(0.0, fixed_h_);
+  for (int i = 0; i < nlocal; ++i) {
+    h[i] = fixed_h_;
+    if (mask[i] & frozen_groupbit_) {
+      if (!(rho[i] > 0.0) || !std::isfinite(rho[i]))
+        error->one(FLERR, "Fix sph/godunov: atom {} keeps its density but has d_rho = {}; "
+                   "set it with the set command", atom->tag[i], rho[i]);
+      continue;
+    }
+    rho[i] = sum[i] + mass(i) * self;
+  }
+  last_iterations_ = nlocal > 0 ? 1 : 0;
+  last_passes_ = last_iterated_ = nlocal;
+  last_capped_ = last_outgrown_ = last_near_reach_ = 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -1271,6 +1361,10 @@ void FixSPHGodunov::unpack_forward_comm(int n, int first, double *buf)
 int FixSPHGodunov::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (comm_stage_ == CommStage::DensitySums) {
+    for (int i = first; i < first + n; ++i) buf[m++] = density_sum_[i];
+    return m;
+  }
   for (int i = first; i < first + n; ++i) {
     for (int a = 0; a < 3; ++a) buf[m++] = sph_force_[i][a];
     buf[m++] = energy_rate_[i];
@@ -1281,6 +1375,10 @@ int FixSPHGodunov::pack_reverse_comm(int n, int first, double *buf)
 void FixSPHGodunov::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
+  if (comm_stage_ == CommStage::DensitySums) {
+    for (int k = 0; k < n; ++k) density_sum_[list[k]] += buf[m++];
+    return;
+  }
   for (int k = 0; k < n; ++k) {
     const int i = list[k];
     for (int a = 0; a < 3; ++a) sph_force_[i][a] += buf[m++];

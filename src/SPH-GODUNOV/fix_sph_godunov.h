@@ -184,6 +184,8 @@ class FixSPHGodunov : public Fix {
   NeighbourView half_neighbours() const { return half_.view(); }
   /// h of the kernel in the mutually smoothed sums: sqrt(2) h (Inutsuka 2002) or h (PySPH)
   double mutual_smoothing_factor() const { return mutual_factor_; }
+  /// hfixed: every atom's h is the same number, so that F(r, s h_j) = F(r, s h_i)
+  bool uniform_smoothing_length() const { return fixed_h_ > 0.0; }
 
   // ---- requests, made from Client::add_requests while the hub initialises ---------
   void request_velocity_gradient(GradientForm, const char *requester);
@@ -240,7 +242,7 @@ class FixSPHGodunov : public Fix {
   const double *viscous_stage_energy_rate() const { return stage_energy_rate_; }
 
  private:
-  enum class CommStage { DensityAndSmoothing, Gradients, Velocity, VelocityGradient };
+  enum class CommStage { DensityAndSmoothing, Gradients, Velocity, VelocityGradient, DensitySums };
 
   SPHGodunov::KernelKind kernel_;
   double cutoff_;          // neighbour radius all kernel supports must fit into
@@ -250,6 +252,7 @@ class FixSPHGodunov : public Fix {
   int hiter_max_;          // iteration cap
   int frozen_groupbit_;    // atoms that keep the rho and h they were given (blocks)
   bool hcap_;              // hold h at the cutoff's largest instead of stopping (hcap yes)
+  double fixed_h_;         // > 0 (hfixed): every h is this, the density one sum, no iteration
   bool support_lists_;     // lists support: size-based lists that follow each atom's support
   double margin_;          // lists support: W = (1 + margin) s h mutual
   double half_least_reach_;    // lists support: half the least reach W of the last build
@@ -292,6 +295,9 @@ class FixSPHGodunov : public Fix {
   int nmax_hydro_;
   CommStage comm_stage_;
   class NeighList *list_;
+  class NeighList *half_list_;    // hfixed: the half list of the density sum
+  class NeighRequest *half_request_;    // hfixed: its request, which init_list tells apart
+  std::vector<double> density_sum_;    // hfixed: sum_j m_j W_ij of owned and ghost atoms
   /// a list trimmed from LAMMPS's at every build (lists support), in compressed rows
   struct TrimmedList {
     std::vector<int> ilist, numneigh, neighbours;
@@ -330,6 +336,7 @@ class FixSPHGodunov : public Fix {
   void trim_lists();
   NeighbourView full_neighbours() const;
   template <class Kernel> void compute_density(const Kernel &);
+  template <class Kernel> void compute_fixed_h_density(const Kernel &);
   template <class Kernel> [[noreturn]] void stop_on_smoothing_length(int i, double h_needed,
                                                                      int neighbours);
   template <class Kernel, bool VELOCITY, bool DENSITY, bool PRESSURE, bool KEEP = false>

@@ -89,7 +89,10 @@ class PairSPHBase : public Pair, public FixSPHGodunov::Client {
       work_h_[n++] = s * h[j];
     }
     Kernel::gradient_factors(work_rsq_.data(), n, s * h[i], work_fi_.data());
-    Kernel::gradient_factors(work_rsq_.data(), work_h_.data(), n, work_fj_.data());
+    if (hub_->uniform_smoothing_length())    // hfixed: F(r, s h_j) = F(r, s h_i)
+      std::copy(work_fi_.begin(), work_fi_.begin() + n, work_fj_.begin());
+    else
+      Kernel::gradient_factors(work_rsq_.data(), work_h_.data(), n, work_fj_.data());
     return n;
   }
 
