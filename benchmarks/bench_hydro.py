@@ -1,7 +1,8 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Benchmark (not a test): the cost of godunov/sph alone, the viscosity alone (double and single
 sum), both (hybrid/overlay; also order 1 with HLLC and the single sum),
-standard SPH, and LAMMPS's own SPH package (pair sph/idealgas and the viscous
+standard SPH, the viscous styles and GSPH with one fixed h (fix sph/godunov hfixed),
+and LAMMPS's own SPH package (pair sph/idealgas and the viscous
 sph/taitwater/morris, atom_style sph) on the same periodic particle set, at about
 1e4 and 4e4 particles, on 1 and 2 MPI ranks, all in one run. Like for like: every style's pairs
 are counted in a half list (each pair once: the hub's vector [7] for ours, LAMMPS's half list
@@ -57,6 +58,12 @@ CASES = {
     "sph/viscous/single-sum": "pair_style sph/viscous/single-sum\npair_coeff * * 0.01",
     "sph/standard": "pair_style sph/standard\npair_coeff * * 1.6666667",
 }
+# the same styles with fix sph/godunov hfixed dx: one h for all, as LAMMPS's SPH package has
+FIXED_H_CASES = {
+    "sph/viscous/single-sum hfixed": CASES["sph/viscous/single-sum"],
+    "sph/viscous/double-sum hfixed": CASES["sph/viscous/double-sum"],
+    "godunov/sph + viscosity hfixed": CASES["godunov/sph + viscosity"],
+}
 # LAMMPS's styles: (name, pair lines with {h}, the kernel's support as a multiple of dx or
 # None for our neighbour radius)
 LAMMPS_CASES = [
@@ -100,6 +107,9 @@ def main():
         fields = dict(shear_lattice(n), esph=0.9 * dx * dx, dt=0.1 * dx, steps=args.steps)
         texts = [(name, OURS.format(pair=pair, extra="thermo_style custom step f_sph[7]", **fields))
                  for name, pair in CASES.items()]
+        texts += [(name, OURS.format(pair=pair, extra="thermo_style custom step f_sph[7]",
+                                     **{**fields, "hub": f"hfixed {dx}"}))
+                  for name, pair in FIXED_H_CASES.items()]
         fields["atom_style"] = "sph"
         texts += [(name, LAMMPS_SPH.format(pair=pair.format(h=fields["rc"] if width is None else width * dx),
                                            **fields)) for name, pair, width in LAMMPS_CASES]

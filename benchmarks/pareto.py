@@ -36,7 +36,7 @@ velocity all set v_vx 0 0 units box
 """
 # our styles on it at a fixed step: the hub at the mutually smoothed Gaussian's support
 FIXED_STEP_RUN = """
-fix sph all sph/godunov cutoff {rc} eta 1.0
+fix sph all sph/godunov cutoff {rc} eta 1.0 {hub}
 set group all d_u 0.9
 {pair}
 fix int all sph/godunov/integrate adapt no
@@ -48,10 +48,11 @@ run {steps}
 
 
 def shear_lattice(n, atom_style="atomic", amplitude=0.01, k="2*PI"):
-    """The fields of SHEAR_LATTICE for n x n particles, with the hub's cutoff rc and a step."""
+    """The fields of SHEAR_LATTICE for n x n particles, with the hub's cutoff rc and a step
+    (hub: more keywords of fix sph/godunov, none by default)."""
     dx = 1.0 / n
     return dict(atom_style=atom_style, density=n * n, mass=dx * dx, skin=0.3 * dx,
-                amplitude=amplitude, k=k, rc=3.0 * 2 ** 0.5 * dx * 1.02)
+                amplitude=amplitude, k=k, rc=3.0 * 2 ** 0.5 * dx * 1.02, hub="")
 
 
 def run_script(text, ranks=1):

@@ -109,13 +109,20 @@ def run_couette(folder, n, variables):
     return profiles(str(folder))
 
 
-# The start-up Couette flow at 32 x 32 (nu = 0.1) against eq. (26), in units of v0. Measured with
-# hfixed: 2.667e-3 at 0.05 t_nu and 1.719e-3 at 0.15 (the adaptive h: 2.668e-3, 1.720e-3; the
-# fluid's density stays uniform, so a fixed h costs nothing here); thresholds 2% above.
-def test_couette_with_the_fixed_h_matches_eq26(tmp_path):
-    result = run_couette(tmp_path, 32, {"smoothing": "fixed"})
-    assert l2_error(result[0.05], 0.05, nu=0.1, v0=0.1) < 2.72e-3
-    assert l2_error(result[0.15], 0.15, nu=0.1, v0=0.1) < 1.76e-3
+# The start-up Couette flow at 32 x 32 (nu = 0.1) against eq. (26), in units of v0, with hfixed:
+# the explicit double sum; the rkl2 stages, which read the kernel factors the density pass kept;
+# and GSPH with the single sum in hybrid/overlay, which both read them. Measured at 0.05 and
+# 0.15 t_nu: 2.667e-3, 1.719e-3; 2.906e-3, 1.843e-3; 4.178e-4, 6.024e-4 (with the adaptive h:
+# 2.668e-3, 1.720e-3; 2.907e-3, 1.844e-3; 4.172e-4, 5.947e-4: the fluid's density stays
+# near uniform, so one h loses nothing here). Thresholds 2% above.
+@pytest.mark.parametrize("variables, thresholds", [
+    ({}, (2.72e-3, 1.76e-3)),
+    ({"rkl2": 8}, (2.97e-3, 1.88e-3)),
+    ({"rkl2": 8, "viscous": "single-sum", "hydro": "yes"}, (4.27e-4, 6.15e-4))])
+def test_couette_with_the_fixed_h_matches_eq26(tmp_path, variables, thresholds):
+    result = run_couette(tmp_path, 32, {"smoothing": "fixed", **variables})
+    assert l2_error(result[0.05], 0.05, nu=0.1, v0=0.1) < thresholds[0]
+    assert l2_error(result[0.15], 0.15, nu=0.1, v0=0.1) < thresholds[1]
 
 
 @pytest.mark.mpi
@@ -126,5 +133,5 @@ def test_fixed_h_is_independent_of_the_number_of_ranks(tmp_path, nprocs, hydro):
     viscosity only and with second-order GSPH."""
     serial, parallel = couette_on_ranks(tmp_path, nprocs, {"nu": 0.1, "hydro": hydro,
                                                            "smoothing": "fixed"})
-    # measured on 2 and 3 ranks: rho 2.0e-15 and 3.1e-15, v 6.1e-16, x 1.1e-16, h exactly 0
+    # measured on 2 and 3 ranks: rho 2.0e-15, v 5.0e-16, x 2.2e-16, h exactly 0
     assert_same_columns(serial, parallel, ("x", "y", "vx", "vy", "d_rho", "d_h"), 2e-14)

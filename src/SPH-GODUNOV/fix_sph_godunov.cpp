@@ -945,10 +945,24 @@ template <class Kernel> void FixSPHGodunov::compute_fixed_h_density(const Kernel
   double *h = smoothing_length();
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  const double limit = Kernel::support * Kernel::support * fixed_h_ * fixed_h_;
   const auto mass = particle_masses();
   density_sum_.assign(nlocal + atom->nghost, 0.0);
   double *sum = density_sum_.data();
+  // the pair styles' kernel factors F(r, s H) from the same exps: the pairs inside the mutual
+  // support, kept for the density pass that this one is (pre_force counts it after the call)
+  const bool keep = pair_factor_readers_ > 0;
+  // (the pair loops' own test, PairSPHBase::kernel_gradients_of_neighbours, to the last bit)
+  const double reach = Kernel::support * (keep ? mutual_factor_ : 1.0) * fixed_h_;
+  const double limit = reach * reach;
+  if (keep) {
+    kept_pairs_.pass = density_passes_ + 1;
+    kept_pairs_.list = {half_list_->inum, half_list_->ilist, half_list_->numneigh,
+                        half_list_->firstneigh};
+    kept_pairs_.first.resize(half_list_->inum + 1);
+    kept_pairs_.index.clear();
+    kept_pairs_.fi.clear();
+    kept_pairs_.fj.clear();
+  }
 
   for (int ii = 0; ii < half_list_->inum; ++ii) {
     const int i = half_list_->ilist[ii];
@@ -965,7 +979,18 @@ template <class Kernel> void FixSPHGodunov::compute_fixed_h_density(const Kernel
       work_rsq_[ninside] = rsq;
       work_index_[ninside++] = j;
     }
-    Kernel::values(work_rsq_.data(), ninside, fixed_h_, work_kernel_.data());
+    if (keep) {
+      if (work_factor_.size() < work_kernel_.size()) work_factor_.resize(work_kernel_.size());
+      Kernel::values_and_gradient_factors(work_rsq_.data(), ninside, fixed_h_, mutual_factor_,
+                                          work_kernel_.data(), work_factor_.data());
+      kept_pairs_.first[ii] = kept_pairs_.index.size();
+      kept_pairs_.index.insert(kept_pairs_.index.end(), work_index_.begin(),
+                               work_index_.begin() + ninside);
+      kept_pairs_.fi.insert(kept_pairs_.fi.end(), work_factor_.begin(),
+                            work_factor_.begin() + ninside);
+    } else {
+      Kernel::values(work_rsq_.data(), ninside, fixed_h_, work_kernel_.data());
+    }
     const double mi = mass(i);
     double sum_i = 0.0;
     for (int k = 0; k < ninside; ++k) {
@@ -975,6 +1000,7 @@ template <class Kernel> void FixSPHGodunov::compute_fixed_h_density(const Kernel
     }
     sum[i] += sum_i;
   }
+  if (keep) kept_pairs_.first[half_list_->inum] = kept_pairs_.index.size();
   if (newton_pair) {
     comm_stage_ = CommStage::DensitySums;
     comm->reverse_comm(this, 1);

@@ -202,7 +202,9 @@ class FixSPHGodunov : public Fix {
   /// The pair factors of one density pass, kept where more than one pair loop reads them
   /// between two density passes (two styles in hybrid/overlay, or the rkl2 stages): the first
   /// loop fills them, the others read them (PairSPHBase::prepare_supported_pairs). Per atom of
-  /// the half list it was filled from, its pairs inside the supports, j, F_i, F_j.
+  /// the half list it was filled from, its pairs inside the supports, j, F_i, F_j. With
+  /// hfixed the density pass fills them, with the exps of its own sum, and F_j = F_i (fj stays
+  /// empty).
   struct KeptPairs {
     bigint pass = -1;    // the density pass they belong to
     NeighbourView list{0, nullptr, nullptr, nullptr};
@@ -210,7 +212,11 @@ class FixSPHGodunov : public Fix {
     std::vector<int> index;
     std::vector<double> fi, fj;
   };
-  bool keeps_pair_factors() const { return pair_factor_readers_ > 1 || viscous_substeps_; }
+  bool keeps_pair_factors() const
+  {
+    return pair_factor_readers_ > 1 || viscous_substeps_ ||
+        (fixed_h_ > 0.0 && pair_factor_readers_ > 0);
+  }
   KeptPairs &kept_pairs() { return kept_pairs_; }
 
   /// the pair styles report their stability scales while they compute (min h^2/nu, min h/v_sig)
@@ -320,6 +326,7 @@ class FixSPHGodunov : public Fix {
   double centring_dt_;           // 0 until the integrator plans or takes a step
   // per-atom neighbour buffers of the kernel sums (squared distances, masses, kernel values)
   std::vector<double> work_rsq_, work_mass_, work_kernel_;
+  std::vector<double> work_factor_;    // hfixed: the pair factors F(r, s H) of one atom's batch
   std::vector<int> work_index_;
 
   void collect_requests();

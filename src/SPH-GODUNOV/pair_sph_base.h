@@ -141,8 +141,9 @@ class PairSPHBase : public Pair, public FixSPHGodunov::Client {
     if (reading_kept_pairs_) {
       const FixSPHGodunov::KeptPairs &kept = hub_->kept_pairs();
       const std::size_t first = kept.first[ii];
-      return {static_cast<int>(kept.first[ii + 1] - first), kept.index.data() + first,
-              kept.fi.data() + first, kept.fj.data() + first};
+      const double *fi = kept.fi.data() + first;
+      return {static_cast<int>(kept.first[ii + 1] - first), kept.index.data() + first, fi,
+              kept.fj.empty() ? fi : kept.fj.data() + first};    // empty: hfixed, F_j = F_i
     }
     const int n = kernel_gradients_of_neighbours<Kernel, false>(i, s, h);
     return {n, work_index_.data(), work_fi_.data(), work_fj_.data()};
