@@ -460,6 +460,34 @@ int main()
     check(ws[3] == CubicSplineKernel<2>::value(rsq[3], h), "spline batch", ws[3], 0.0);
   }
 
+  // the fused batch of hfixed: W(r, h) and F(r, s h) from one exp per neighbour, for s = sqrt2
+  // and s = 1 (rsq up to (4.4 h)^2, past both supports). F is gradient_factors' to the last
+  // bit; W that of values() to round-off (measured 1.9e-16 of W(0) for s = sqrt2, exactly for
+  // s = 1); both vanish outside their supports. The spline forms are the two batches.
+  {
+    double rsq[40], w[40], f[40], wref[40], fref[40];
+    for (int k = 0; k < 40; ++k) rsq[k] = 0.5 * k * h * h;
+    bool factors_equal = true, zeros = true;
+    double worst = 0.0;
+    for (const double s : {std::sqrt(2.0), 1.0}) {
+      GaussianKernel<2>::values_and_gradient_factors(rsq, 40, h, s, w, f);
+      GaussianKernel<2>::values(rsq, 40, h, wref);
+      GaussianKernel<2>::gradient_factors(rsq, 40, s * h, fref);
+      for (int k = 0; k < 40; ++k) {
+        factors_equal = factors_equal && f[k] == fref[k];
+        worst = std::max(worst, std::fabs(w[k] - wref[k]) / GaussianKernel<2>::value(0.0, h));
+        if (wref[k] == 0.0) zeros = zeros && w[k] == 0.0;
+      }
+    }
+    check(factors_equal, "fused batch: F equals gradient_factors", 0.0, 0.0);
+    check_below("fused batch: W equals values", worst, 4e-16);
+    check(zeros && w[39] == 0.0 && f[39] == 0.0, "fused batch vanishes outside the supports", 0.0, 0.0);
+    CubicSplineKernel<2>::values_and_gradient_factors(rsq, 40, h, std::sqrt(2.0), w, f);
+    check(w[3] == CubicSplineKernel<2>::value(rsq[3], h) &&
+              f[3] == CubicSplineKernel<2>::gradient_factor(rsq[3], std::sqrt(2.0) * h),
+          "spline fused batch", w[3], 0.0);
+  }
+
   // V^2_ij: equal volumes give V^2; the linear profile adds (slope h/2)^2; point is 1/rho^2
   check_below("volume equal", volume_squared_linear(0.5, 0.5, 0.1, 0.2) - 0.25, 1e-16);
   const double c = (1.0 - 0.5) / 0.1, d = 0.75;
