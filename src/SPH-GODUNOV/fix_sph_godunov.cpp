@@ -1425,5 +1425,5 @@ double FixSPHGodunov::memory_usage()
       (kept_pairs_.fi.capacity() + kept_pairs_.fj.capacity()) * sizeof(double) +
       stage_gradient_index_.capacity() * sizeof(int) +
       (stage_gradient_weight_.capacity() + stage_gradient_inverse_.capacity()) * sizeof(double) +
-      stage_gradient_corrected_.capacity();
+      stage_gradient_corrected_.capacity() + density_sum_.capacity() * sizeof(double);
 }
