@@ -1,8 +1,10 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """fix sph/godunov hfixed H: the one smoothing length H for every particle. The density is the
 plain sum of eq. (3) at H over the half list (each pair once, the ghosts' sums sent to their
-owners), and the pair loops take F(r, s H) once per pair. Against direct sums written here, the
-Couette solution eq. (26), and on 1 and 3 ranks."""
+owners); its exps give the pair loops F(r, s H) and the gradient pass F(r, H), which walks the
+same pairs once each. Against direct sums written here, the Couette solution eq. (26) (the
+double sum's velocity gradient, and GSPH's density and pressure gradients), and on 1 to 3
+ranks (the gradients' ghost sums sent to their owners as well)."""
 
 import os
 
@@ -133,5 +135,5 @@ def test_fixed_h_is_independent_of_the_number_of_ranks(tmp_path, nprocs, hydro):
     viscosity only and with second-order GSPH."""
     serial, parallel = couette_on_ranks(tmp_path, nprocs, {"nu": 0.1, "hydro": hydro,
                                                            "smoothing": "fixed"})
-    # measured on 2 and 3 ranks: rho 2.0e-15, v 5.0e-16, x 2.2e-16, h exactly 0
+    # measured on 2 and 3 ranks: rho 2.0e-15, v 5.4e-16, x 2.2e-16, h exactly 0
     assert_same_columns(serial, parallel, ("x", "y", "vx", "vy", "d_rho", "d_h"), 2e-14)

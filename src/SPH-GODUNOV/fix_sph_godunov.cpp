@@ -631,13 +631,13 @@ void FixSPHGodunov::pre_force(int)
       const int which = 4 * velocity + 2 * density_gradient_requested_ +
           pressure_gradient_requested_;
       switch (which) {
-        case 1: compute_gradients<K, false, false, true>(kernel); break;
-        case 2: compute_gradients<K, false, true, false>(kernel); break;
-        case 3: compute_gradients<K, false, true, true>(kernel); break;
-        case 4: compute_gradients<K, true, false, false>(kernel); break;
-        case 5: compute_gradients<K, true, false, true>(kernel); break;
-        case 6: compute_gradients<K, true, true, false>(kernel); break;
-        default: compute_gradients<K, true, true, true>(kernel); break;
+        case 1: compute_gradient_pass<K, false, false, true>(kernel); break;
+        case 2: compute_gradient_pass<K, false, true, false>(kernel); break;
+        case 3: compute_gradient_pass<K, false, true, true>(kernel); break;
+        case 4: compute_gradient_pass<K, true, false, false>(kernel); break;
+        case 5: compute_gradient_pass<K, true, false, true>(kernel); break;
+        case 6: compute_gradient_pass<K, true, true, false>(kernel); break;
+        default: compute_gradient_pass<K, true, true, true>(kernel); break;
       }
     });
     comm_stage_ = CommStage::Gradients;
@@ -704,6 +704,22 @@ void FixSPHGodunov::check_state()
       error->one(FLERR, "Fix sph/godunov: atom {} has internal energy d_u = {} < 0 at step {}; "
                  "the ideal-gas pressure (gamma - 1) rho u needs u >= 0", id, u[i], step);
   }
+}
+
+/// hfixed, with pair styles that read the kept pairs, and a gradient of no correction: the
+/// gradient pass walks the density pass's kept pairs, each once
+bool FixSPHGodunov::gradients_over_kept_pairs() const
+{
+  return fixed_h_ > 0.0 && pair_factor_readers_ > 0 && gradient_form_ != GradientForm::Corrected;
+}
+
+template <class Kernel, bool VELOCITY, bool DENSITY, bool PRESSURE>
+void FixSPHGodunov::compute_gradient_pass(const Kernel &kernel)
+{
+  if (gradients_over_kept_pairs())
+    compute_fixed_h_gradients<Kernel, VELOCITY, DENSITY, PRESSURE>();
+  else
+    compute_gradients<Kernel, VELOCITY, DENSITY, PRESSURE>(kernel);
 }
 
 int FixSPHGodunov::gradient_comm_size() const
@@ -962,7 +978,9 @@ template <class Kernel> void FixSPHGodunov::compute_fixed_h_density(const Kernel
     kept_pairs_.index.clear();
     kept_pairs_.fi.clear();
     kept_pairs_.fj.clear();
+    kept_gradient_factor_.clear();
   }
+  const bool keep_gradient_factors = keep && gradients_over_kept_pairs();
 
   for (int ii = 0; ii < half_list_->inum; ++ii) {
     const int i = half_list_->ilist[ii];
@@ -980,9 +998,16 @@ template <class Kernel> void FixSPHGodunov::compute_fixed_h_density(const Kernel
       work_index_[ninside++] = j;
     }
     if (keep) {
-      if (work_factor_.size() < work_kernel_.size()) work_factor_.resize(work_kernel_.size());
-      Kernel::values_and_gradient_factors(work_rsq_.data(), ninside, fixed_h_, mutual_factor_,
-                                          work_kernel_.data(), work_factor_.data());
+      if (work_factor_.size() < work_kernel_.size()) {
+        work_factor_.resize(work_kernel_.size());
+        work_gradient_factor_.resize(work_kernel_.size());
+      }
+      Kernel::values_and_gradient_factors(
+          work_rsq_.data(), ninside, fixed_h_, mutual_factor_, work_kernel_.data(),
+          work_factor_.data(), keep_gradient_factors ? work_gradient_factor_.data() : nullptr);
+      if (keep_gradient_factors)
+        kept_gradient_factor_.insert(kept_gradient_factor_.end(), work_gradient_factor_.begin(),
+                                     work_gradient_factor_.begin() + ninside);
       kept_pairs_.first[ii] = kept_pairs_.index.size();
       kept_pairs_.index.insert(kept_pairs_.index.end(), work_index_.begin(),
                                work_index_.begin() + ninside);
@@ -1020,6 +1045,80 @@ template <class Kernel> void FixSPHGodunov::compute_fixed_h_density(const Kernel
   last_iterations_ = nlocal > 0 ? 1 : 0;
   last_passes_ = last_iterated_ = nlocal;
   last_capped_ = last_outgrown_ = last_near_reach_ = 0;
+}
+
+/* ----------------------------------------------------------------------
+   hfixed: the gradients of compute_gradients over the kept pairs of the
+   density pass, each pair once. With one h, F_ij = F(r, H) = F_ji, and the
+   pair (i, j) adds to both atoms (del = x_i - x_j):
+     G_i += V_j F (v_j - v_i) (x) del,   G_j += V_i F (v_i - v_j) (x) (-del)
+   (eq. (15); eq. (16) drops the -v_i and -v_j), grad rho_i += m_j F del,
+   grad rho_j -= m_i F del, grad p_i += V_j F (p_j - p_i) del, grad p_j +=
+   V_i F (p_j - p_i) del; the ghosts' sums go to their owners (newton on)
+------------------------------------------------------------------------- */
+
+template <class Kernel, bool VELOCITY, bool DENSITY, bool PRESSURE>
+void FixSPHGodunov::compute_fixed_h_gradients()
+{
+  constexpr int DIM = Kernel::dimension;
+  double **x = atom->x;
+  double **v = atom->v;
+  const double *rho = density();
+  const double *p = pressure_;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  const double symmetric = gradient_form_ != GradientForm::NonSymmetric ? 1.0 : 0.0;
+  const auto mass = particle_masses();
+  for (int i = 0; i < nall; ++i) {
+    if (VELOCITY) std::fill(velocity_gradient_[i], velocity_gradient_[i] + GRADIENT_COMPONENTS, 0.0);
+    if (DENSITY) std::fill(density_gradient_[i], density_gradient_[i] + 3, 0.0);
+    if (PRESSURE) std::fill(pressure_gradient_[i], pressure_gradient_[i] + 3, 0.0);
+  }
+
+  const KeptPairs &kept = kept_pairs_;
+  for (int ii = 0; ii < kept.list.inum; ++ii) {
+    const int i = kept.list.ilist[ii];
+    const double mi = mass(i), vol_i = mi / rho[i];
+    double g[GRADIENT_COMPONENTS] = {0.0}, grho[3] = {0.0, 0.0, 0.0}, gp[3] = {0.0, 0.0, 0.0};
+    for (std::size_t k = kept.first[ii]; k < kept.first[ii + 1]; ++k) {
+      const double f = kept_gradient_factor_[k];
+      if (f == 0.0) continue;
+      const int j = kept.index[k];
+      const bool to_j = newton_pair || j < nlocal;
+      double del[3];
+      for (int b = 0; b < DIM; ++b) del[b] = x[i][b] - x[j][b];
+      const double mj = mass(j), weight_i = mj / rho[j] * f, weight_j = vol_i * f;
+      if (VELOCITY)
+        for (int a = 0; a < DIM; ++a) {
+          const double dv_i = weight_i * (v[j][a] - symmetric * v[i][a]);
+          const double dv_j = weight_j * (v[i][a] - symmetric * v[j][a]);
+          for (int b = 0; b < DIM; ++b) {
+            g[3 * a + b] += dv_i * del[b];
+            if (to_j) velocity_gradient_[j][3 * a + b] -= dv_j * del[b];
+          }
+        }
+      if (DENSITY)
+        for (int b = 0; b < DIM; ++b) {
+          grho[b] += mj * f * del[b];
+          if (to_j) density_gradient_[j][b] -= mi * f * del[b];
+        }
+      if (PRESSURE)
+        for (int b = 0; b < DIM; ++b) {
+          gp[b] += weight_i * (p[j] - p[i]) * del[b];
+          if (to_j) pressure_gradient_[j][b] += weight_j * (p[j] - p[i]) * del[b];
+        }
+    }
+    if (VELOCITY)
+      for (int c = 0; c < GRADIENT_COMPONENTS; ++c) velocity_gradient_[i][c] += g[c];
+    if (DENSITY)
+      for (int b = 0; b < 3; ++b) density_gradient_[i][b] += grho[b];
+    if (PRESSURE)
+      for (int b = 0; b < 3; ++b) pressure_gradient_[i][b] += gp[b];
+  }
+  if (newton_pair) {
+    comm_stage_ = CommStage::GradientSums;
+    comm->reverse_comm(this, gradient_comm_size());
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -1391,6 +1490,18 @@ int FixSPHGodunov::pack_reverse_comm(int n, int first, double *buf)
     for (int i = first; i < first + n; ++i) buf[m++] = density_sum_[i];
     return m;
   }
+  if (comm_stage_ == CommStage::GradientSums) {
+    const bool velocity = velocity_gradient_in_force_pass();
+    for (int i = first; i < first + n; ++i) {
+      if (velocity)
+        for (int c = 0; c < GRADIENT_COMPONENTS; ++c) buf[m++] = velocity_gradient_[i][c];
+      if (density_gradient_requested_)
+        for (int c = 0; c < 3; ++c) buf[m++] = density_gradient_[i][c];
+      if (pressure_gradient_requested_)
+        for (int c = 0; c < 3; ++c) buf[m++] = pressure_gradient_[i][c];
+    }
+    return m;
+  }
   for (int i = first; i < first + n; ++i) {
     for (int a = 0; a < 3; ++a) buf[m++] = sph_force_[i][a];
     buf[m++] = energy_rate_[i];
@@ -1403,6 +1514,19 @@ void FixSPHGodunov::unpack_reverse_comm(int n, int *list, double *buf)
   int m = 0;
   if (comm_stage_ == CommStage::DensitySums) {
     for (int k = 0; k < n; ++k) density_sum_[list[k]] += buf[m++];
+    return;
+  }
+  if (comm_stage_ == CommStage::GradientSums) {
+    const bool velocity = velocity_gradient_in_force_pass();
+    for (int k = 0; k < n; ++k) {
+      const int i = list[k];
+      if (velocity)
+        for (int c = 0; c < GRADIENT_COMPONENTS; ++c) velocity_gradient_[i][c] += buf[m++];
+      if (density_gradient_requested_)
+        for (int c = 0; c < 3; ++c) density_gradient_[i][c] += buf[m++];
+      if (pressure_gradient_requested_)
+        for (int c = 0; c < 3; ++c) pressure_gradient_[i][c] += buf[m++];
+    }
     return;
   }
   for (int k = 0; k < n; ++k) {
@@ -1425,5 +1549,6 @@ double FixSPHGodunov::memory_usage()
       (kept_pairs_.fi.capacity() + kept_pairs_.fj.capacity()) * sizeof(double) +
       stage_gradient_index_.capacity() * sizeof(int) +
       (stage_gradient_weight_.capacity() + stage_gradient_inverse_.capacity()) * sizeof(double) +
-      stage_gradient_corrected_.capacity() + density_sum_.capacity() * sizeof(double);
+      stage_gradient_corrected_.capacity() +
+      (density_sum_.capacity() + kept_gradient_factor_.capacity()) * sizeof(double);
 }

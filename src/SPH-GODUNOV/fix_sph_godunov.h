@@ -248,7 +248,9 @@ class FixSPHGodunov : public Fix {
   const double *viscous_stage_energy_rate() const { return stage_energy_rate_; }
 
  private:
-  enum class CommStage { DensityAndSmoothing, Gradients, Velocity, VelocityGradient, DensitySums };
+  enum class CommStage {
+    DensityAndSmoothing, Gradients, Velocity, VelocityGradient, DensitySums, GradientSums
+  };
 
   SPHGodunov::KernelKind kernel_;
   double cutoff_;          // neighbour radius all kernel supports must fit into
@@ -327,6 +329,8 @@ class FixSPHGodunov : public Fix {
   // per-atom neighbour buffers of the kernel sums (squared distances, masses, kernel values)
   std::vector<double> work_rsq_, work_mass_, work_kernel_;
   std::vector<double> work_factor_;    // hfixed: the pair factors F(r, s H) of one atom's batch
+  std::vector<double> work_gradient_factor_;    // hfixed: its F(r, H)
+  std::vector<double> kept_gradient_factor_;    // hfixed: F(r, H) of each kept pair
   std::vector<int> work_index_;
 
   void collect_requests();
@@ -349,6 +353,11 @@ class FixSPHGodunov : public Fix {
   template <class Kernel, bool VELOCITY, bool DENSITY, bool PRESSURE, bool KEEP = false>
   void compute_gradients(const Kernel &);
   template <int DIM> void kept_velocity_gradient();
+  template <class Kernel, bool VELOCITY, bool DENSITY, bool PRESSURE>
+  void compute_gradient_pass(const Kernel &);
+  template <class Kernel, bool VELOCITY, bool DENSITY, bool PRESSURE>
+  void compute_fixed_h_gradients();
+  bool gradients_over_kept_pairs() const;
   int gradient_comm_size() const;
   bool velocity_gradient_in_force_pass() const;
   void update_boundary_velocities(bool refresh);

@@ -109,21 +109,24 @@ template <int DIM> struct GaussianKernel {
   }
 
   /// values(rsq, n, h, w) and gradient_factors(rsq, n, s h, f) of one batch with one exp per
-  /// neighbour, for the mutual factor s = 1 or sqrt2: exp(-r^2/h^2) = exp(-r^2/(s h)^2)^(s^2).
-  /// f is that of gradient_factors to the last bit; w differs from values() by round-off.
+  /// neighbour, for the mutual factor s = 1 or sqrt2: exp(-r^2/h^2) = exp(-r^2/(s h)^2)^(s^2);
+  /// and, unless fh is null, gradient_factors(rsq, n, h, fh). f is that of gradient_factors to
+  /// the last bit; w and fh differ from values() and gradient_factors() by round-off.
   static void values_and_gradient_factors(const double *rsq, int n, double h, double s,
-                                          double *w, double *f)
+                                          double *w, double *f, double *fh = nullptr)
   {
     const double sh = s * h, inv_sh2 = 1.0 / (sh * sh), inv_h2 = 1.0 / (h * h);
     const double amplitude_w = norm * inverse_power(h, DIM);
     const double amplitude_f = -2.0 * inv_sh2 * norm * inverse_power(sh, DIM);
+    const double amplitude_fh = -2.0 * inv_h2 * amplitude_w;
     const bool squared = s != 1.0;
     for (int k = 0; k < n; ++k) f[k] = rsq[k] * inv_sh2;
     exp_negative_in_place(f, n);
     for (int k = 0; k < n; ++k) {
       const double g = f[k], e = squared ? g * g : g, qsq = rsq[k] * inv_h2;
-      w[k] = qsq < support * support ? amplitude_w * (e - edge * (support * support + 1.0 - qsq))
-                                     : 0.0;
+      const bool inside = qsq < support * support;
+      w[k] = inside ? amplitude_w * (e - edge * (support * support + 1.0 - qsq)) : 0.0;
+      if (fh) fh[k] = inside ? amplitude_fh * (e - edge) : 0.0;
       f[k] = rsq[k] * inv_sh2 < support * support ? amplitude_f * (g - edge) : 0.0;
     }
   }
@@ -170,10 +173,11 @@ template <int DIM> struct CubicSplineKernel {
     for (int k = 0; k < n; ++k) f[k] = gradient_factor(rsq[k], h[k]);
   }
   static void values_and_gradient_factors(const double *rsq, int n, double h, double s,
-                                          double *w, double *f)
+                                          double *w, double *f, double *fh = nullptr)
   {
     values(rsq, n, h, w);
     gradient_factors(rsq, n, s * h, f);
+    if (fh) gradient_factors(rsq, n, h, fh);
   }
 };
 
