@@ -32,11 +32,11 @@ def expect_error(lmp, commands, message):
 
 
 def lattice_commands(n, *, eta=1.0, kernel="gaussian", mutual=True, dims=2, margin=1.02,
-                     cross=None, lists="cutoff", types=1):
+                     cross=None, lists="cutoff", types=1, hub=""):
     """Input commands for particles at the cell centres (spacing 1/n, rho = 1) of a periodic box
     of 1 x 1 (x 1), or 1 x (cross/n)^(d-1), all of type 1 in a box of that many types, and fix
-    sph/godunov with the neighbour radius of the mutually smoothed kernel times margin; lists
-    support reads the particles as atom_style sphere (each of mass dx^d)."""
+    sph/godunov with the neighbour radius of the mutually smoothed kernel times margin (and the
+    keywords hub); lists support reads the particles as atom_style sphere (each of mass dx^d)."""
     dx = 1.0 / n
     support = 3.0 if kernel == "gaussian" else 2.0
     rc = support * (np.sqrt(2.0) if mutual else 1.0) * eta * dx * margin
@@ -53,7 +53,7 @@ def lattice_commands(n, *, eta=1.0, kernel="gaussian", mutual=True, dims=2, marg
         create_atoms 1 box
         {f'mass * {dx ** dims}' if lists == 'cutoff' else f'set type 1 mass {dx ** dims}'}
         neighbor {0.3 * dx} bin
-        fix sph all sph/godunov cutoff {rc} eta {eta} kernel {kernel} mutual {'yes' if mutual else 'no'} lists {lists}
+        fix sph all sph/godunov cutoff {rc} eta {eta} kernel {kernel} mutual {'yes' if mutual else 'no'} lists {lists} {hub}
     """
 
 

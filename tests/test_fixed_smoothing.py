@@ -11,13 +11,12 @@ import os
 import numpy as np
 import pytest
 
-from conftest import EXAMPLES, assert_same_columns, couette_on_ranks, per_atom
+from conftest import EXAMPLES, assert_same_columns, couette_on_ranks, lattice_commands, per_atom
 from lammps import lammps
 from sphgodunov.couette import l2_error, profiles
 
 N = 16                  # 16 x 16 particles in the periodic unit box
-H = 1.2 / N             # the fixed smoothing length
-CUTOFF = 3.0 * np.sqrt(2.0) * H * 1.02
+H = 1.2 / N             # the fixed smoothing length (lattice_commands' cutoff for eta = 1.2)
 
 
 def gaussian(rsq, h):
@@ -37,22 +36,10 @@ def disordered_lattice(extra=""):
     0; returns the instance."""
     instance = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     dx = 1.0 / N
-    instance.commands_string(f"""
-        units lj
-        dimension 2
-        boundary p p p
-        atom_style atomic
-        comm_modify vel yes
-        lattice sq {N * N} origin 0.5 0.5 0.0
-        region box block 0 1 0 1 -0.5 0.5 units box
-        create_box 1 box
-        create_atoms 1 box
-        mass 1 {dx * dx}
+    instance.commands_string(lattice_commands(N, eta=1.2, hub=f"hfixed {H}") + f"""
         displace_atoms all random {0.2 * dx} {0.2 * dx} 0 4471 units box
-        neighbor {0.3 * dx} bin
         variable vx atom 0.1*sin(2*PI*y)
         velocity all set v_vx 0 0 units box
-        fix sph all sph/godunov cutoff {CUTOFF} hfixed {H}
         {extra}
         run 0
     """)

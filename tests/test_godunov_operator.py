@@ -34,24 +34,35 @@ def test_uniform_state_feels_no_force(lmp, pair):
     assert np.abs(accel).max() < 1e-12
 
 
-@pytest.mark.parametrize("pair", ["godunov/sph order 1", "godunov/sph order 2", "sph/standard"])
-def test_pair_terms_cancel_on_disordered_particles(lmp, pair):
-    # Given a disordered, moving particle set, sum_i m_i a_i = 0 and sum_i m_i de_i/dt = 0
-    # (momentum and energy exchanged pair by pair): measured at most 2.2e-16 relative to sum |.|
+def disordered_shear_forces(earlier, pair, coeff="* * 1.4"):
+    """The accelerations and energy rates of `pair` on a disordered shear, after the lines
+    `earlier` (a pair_style line of the same style with other keywords, or nothing); coeff None
+    gives no pair_coeff line."""
+    from lammps import lammps
+    lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     lmp.command("variable vx atom 0.2*sin(2*PI*y)")
     dx = periodic_lattice(lmp, 16, eta=1.2, margin=1.3)
     lmp.commands_string(f"""
         displace_atoms all random {0.2 * dx} {0.2 * dx} 0 4471 units box
         velocity all set v_vx 0.1 0 units box
         set group all d_u 2.5
+        {earlier}
         pair_style {pair}
-        pair_coeff * * 1.4
+        {'' if coeff is None else 'pair_coeff ' + coeff}
         run 0
     """)
-    force = per_atom(lmp, "f")
-    mass_dedt = energy_rate(lmp) * dx * dx
+    result = per_atom(lmp, "f"), energy_rate(lmp)
+    lmp.close()
+    return result
+
+
+@pytest.mark.parametrize("pair", ["godunov/sph order 1", "godunov/sph order 2", "sph/standard"])
+def test_pair_terms_cancel_on_disordered_particles(pair):
+    # Given a disordered, moving particle set, sum_i m_i a_i = 0 and sum_i m_i de_i/dt = 0
+    # (momentum and energy exchanged pair by pair): measured at most 2.2e-16 relative to sum |.|
+    force, dedt = disordered_shear_forces("", pair)    # one mass for all: m de/dt ~ de/dt
     assert np.abs(force.sum(axis=0)).max() / np.abs(force).sum() < 1e-14
-    assert abs(mass_dedt.sum()) / np.abs(mass_dedt).sum() < 1e-14
+    assert abs(dedt.sum()) / np.abs(dedt).sum() < 1e-14
     assert np.abs(force).max() > 0.0
 
 
@@ -118,27 +129,6 @@ def test_hydro_restart_continues_like_one_run(tmp_path, pair):
     second.close()
 
 
-def disordered_shear_forces(earlier, pair, coeff="* * 1.4"):
-    """The accelerations and energy rates of `pair` on a disordered shear, after the lines
-    `earlier` (a pair_style line of the same style with other keywords, or nothing)."""
-    from lammps import lammps
-    lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
-    lmp.command("variable vx atom 0.2*sin(2*PI*y)")
-    dx = periodic_lattice(lmp, 16, eta=1.2, margin=1.3)
-    lmp.commands_string(f"""
-        displace_atoms all random {0.2 * dx} {0.2 * dx} 0 4471 units box
-        velocity all set v_vx 0.1 0 units box
-        set group all d_u 2.5
-        {earlier}
-        pair_style {pair}
-        pair_coeff {coeff}
-        run 0
-    """)
-    result = per_atom(lmp, "f"), energy_rate(lmp)
-    lmp.close()
-    return result
-
-
 @pytest.mark.parametrize("pair, options", [
     ("godunov/sph", "order 1 limiter minmod shock no solver hllc volume cubic tolerance 1e-3"),
     ("godunov/sph", "isothermal 0.7"),
@@ -159,19 +149,7 @@ def test_isothermal_line_after_an_ideal_gas_keeps_no_gamma():
     # ideal gas, then the same style isothermal without pair_coeff: every type's sound speed is
     # the keyword's, and the forces are those of a fresh isothermal line, to the last bit
     fresh = disordered_shear_forces("", "godunov/sph isothermal 0.7", coeff="* *")
-    from lammps import lammps
-    lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
-    lmp.command("variable vx atom 0.2*sin(2*PI*y)")
-    dx = periodic_lattice(lmp, 16, eta=1.2, margin=1.3)
-    lmp.commands_string(f"""
-        displace_atoms all random {0.2 * dx} {0.2 * dx} 0 4471 units box
-        velocity all set v_vx 0.1 0 units box
-        set group all d_u 2.5
-        pair_style godunov/sph
-        pair_coeff * * 1.4
-        pair_style godunov/sph isothermal 0.7
-        run 0
-    """)
-    assert np.array_equal(per_atom(lmp, "f"), fresh[0])
-    assert np.abs(energy_rate(lmp)).max() == 0.0
-    lmp.close()
+    force, rate = disordered_shear_forces("pair_style godunov/sph\npair_coeff * * 1.4",
+                                          "godunov/sph isothermal 0.7", coeff=None)
+    assert np.array_equal(force, fresh[0])
+    assert np.abs(rate).max() == 0.0

@@ -39,6 +39,22 @@ static const char cite_sph_godunov[] =
 
 static constexpr int GRADIENT_COMPONENTS = 9;
 
+/// The neighbours j in jlist closer to xi than sqrt(limit): keep(k, j, rsq) for the k-th of
+/// them; returns their number (the gather of the hub's batched kernel sums)
+template <int DIM, class Keep>
+static int gather_inside(double *const *x, const double *xi, const int *jlist, int jnum,
+                         double limit, Keep &&keep)
+{
+  int n = 0;
+  for (int jj = 0; jj < jnum; ++jj) {
+    const int j = jlist[jj] & NEIGHMASK;
+    double rsq = 0.0;
+    for (int b = 0; b < DIM; ++b) rsq += (xi[b] - x[j][b]) * (xi[b] - x[j][b]);
+    if (rsq < limit) keep(n++, j, rsq);
+  }
+  return n;
+}
+
 /* ---------------------------------------------------------------------- */
 
 FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
@@ -862,15 +878,11 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
     auto gather = [&](double hreach) {
       reach = hreach;
       const double limit = Kernel::support * Kernel::support * reach * reach;
-      ninside = 0;
-      for (int jj = 0; jj < jnum; ++jj) {
-        const int j = jlist[jj] & NEIGHMASK;
-        double rsq = 0.0;
-        for (int b = 0; b < Kernel::dimension; ++b) rsq += (xi[b] - x[j][b]) * (xi[b] - x[j][b]);
-        if (rsq >= limit) continue;
-        work_rsq_[ninside] = rsq;
-        work_mass_[ninside++] = particle_mass(j);
-      }
+      ninside = gather_inside<Kernel::dimension>(x, xi, jlist, jnum, limit,
+                                                 [&](int k, int j, double rsq) {
+                                                   work_rsq_[k] = rsq;
+                                                   work_mass_[k] = particle_mass(j);
+                                                 });
     };
     auto density_at = [&](double hh) {
       if (hh > reach) gather(std::min(hlimit, 1.25 * hh));
@@ -988,15 +1000,11 @@ template <class Kernel> void FixSPHGodunov::compute_fixed_h_density(const Kernel
     const int *jlist = half_list_->firstneigh[i];
     const int jnum = half_list_->numneigh[i];
     reserve_work(jnum);
-    int ninside = 0;
-    for (int jj = 0; jj < jnum; ++jj) {
-      const int j = jlist[jj] & NEIGHMASK;
-      double rsq = 0.0;
-      for (int b = 0; b < Kernel::dimension; ++b) rsq += (xi[b] - x[j][b]) * (xi[b] - x[j][b]);
-      if (rsq >= limit) continue;
-      work_rsq_[ninside] = rsq;
-      work_index_[ninside++] = j;
-    }
+    const int ninside = gather_inside<Kernel::dimension>(x, xi, jlist, jnum, limit,
+                                                         [&](int k, int j, double rsq) {
+                                                           work_rsq_[k] = rsq;
+                                                           work_index_[k] = j;
+                                                         });
     if (keep) {
       if (work_factor_.size() < work_kernel_.size()) {
         work_factor_.resize(work_kernel_.size());
@@ -1207,15 +1215,11 @@ void FixSPHGodunov::compute_gradients(const Kernel &)
     reserve_work(jnum);
     // the neighbours inside the support, then their kernel gradients in one batch
     const double limit = Kernel::support * Kernel::support * hi * hi;
-    int ninside = 0;
-    for (int jj = 0; jj < jnum; ++jj) {
-      const int j = jlist[jj] & NEIGHMASK;
-      double rsq = 0.0;
-      for (int b = 0; b < DIM; ++b) rsq += (x[i][b] - x[j][b]) * (x[i][b] - x[j][b]);
-      if (rsq >= limit) continue;
-      work_rsq_[ninside] = rsq;
-      work_index_[ninside++] = j;
-    }
+    const int ninside = gather_inside<DIM>(x, x[i], jlist, jnum, limit,
+                                           [&](int k, int j, double rsq) {
+                                             work_rsq_[k] = rsq;
+                                             work_index_[k] = j;
+                                           });
     Kernel::gradient_factors(work_rsq_.data(), ninside, hi, work_kernel_.data());
     for (int k = 0; k < ninside; ++k) {
       const int j = work_index_[k];
@@ -1416,6 +1420,18 @@ double FixSPHGodunov::compute_vector(int n)
 
 /* ---------------------------------------------------------------------- */
 
+/// visit(g) for each gradient component that the step's gradient pass computed for atom i,
+/// in the order of the gradient communications: G, grad rho, grad p
+template <class Visit> void FixSPHGodunov::visit_gradients(int i, Visit &&visit)
+{
+  if (velocity_gradient_in_force_pass())
+    for (int c = 0; c < GRADIENT_COMPONENTS; ++c) visit(velocity_gradient_[i][c]);
+  if (density_gradient_requested_)
+    for (int c = 0; c < 3; ++c) visit(density_gradient_[i][c]);
+  if (pressure_gradient_requested_)
+    for (int c = 0; c < 3; ++c) visit(pressure_gradient_[i][c]);
+}
+
 int FixSPHGodunov::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
   int m = 0;
@@ -1436,16 +1452,7 @@ int FixSPHGodunov::pack_forward_comm(int n, int *list, double *buf, int, int *)
     for (int k = 0; k < n; ++k)
       for (int c = 0; c < GRADIENT_COMPONENTS; ++c) buf[m++] = velocity_gradient_[list[k]][c];
   } else {
-    const bool velocity = velocity_gradient_in_force_pass();
-    for (int k = 0; k < n; ++k) {
-      const int i = list[k];
-      if (velocity)
-        for (int c = 0; c < GRADIENT_COMPONENTS; ++c) buf[m++] = velocity_gradient_[i][c];
-      if (density_gradient_requested_)
-        for (int c = 0; c < 3; ++c) buf[m++] = density_gradient_[i][c];
-      if (pressure_gradient_requested_)
-        for (int c = 0; c < 3; ++c) buf[m++] = pressure_gradient_[i][c];
-    }
+    for (int k = 0; k < n; ++k) visit_gradients(list[k], [&](double &g) { buf[m++] = g; });
   }
   return m;
 }
@@ -1471,15 +1478,7 @@ void FixSPHGodunov::unpack_forward_comm(int n, int first, double *buf)
     for (int i = first; i < last; ++i)
       for (int c = 0; c < GRADIENT_COMPONENTS; ++c) velocity_gradient_[i][c] = buf[m++];
   } else {
-    const bool velocity = velocity_gradient_in_force_pass();
-    for (int i = first; i < last; ++i) {
-      if (velocity)
-        for (int c = 0; c < GRADIENT_COMPONENTS; ++c) velocity_gradient_[i][c] = buf[m++];
-      if (density_gradient_requested_)
-        for (int c = 0; c < 3; ++c) density_gradient_[i][c] = buf[m++];
-      if (pressure_gradient_requested_)
-        for (int c = 0; c < 3; ++c) pressure_gradient_[i][c] = buf[m++];
-    }
+    for (int i = first; i < last; ++i) visit_gradients(i, [&](double &g) { g = buf[m++]; });
   }
 }
 
@@ -1491,15 +1490,7 @@ int FixSPHGodunov::pack_reverse_comm(int n, int first, double *buf)
     return m;
   }
   if (comm_stage_ == CommStage::GradientSums) {
-    const bool velocity = velocity_gradient_in_force_pass();
-    for (int i = first; i < first + n; ++i) {
-      if (velocity)
-        for (int c = 0; c < GRADIENT_COMPONENTS; ++c) buf[m++] = velocity_gradient_[i][c];
-      if (density_gradient_requested_)
-        for (int c = 0; c < 3; ++c) buf[m++] = density_gradient_[i][c];
-      if (pressure_gradient_requested_)
-        for (int c = 0; c < 3; ++c) buf[m++] = pressure_gradient_[i][c];
-    }
+    for (int i = first; i < first + n; ++i) visit_gradients(i, [&](double &g) { buf[m++] = g; });
     return m;
   }
   for (int i = first; i < first + n; ++i) {
@@ -1517,16 +1508,7 @@ void FixSPHGodunov::unpack_reverse_comm(int n, int *list, double *buf)
     return;
   }
   if (comm_stage_ == CommStage::GradientSums) {
-    const bool velocity = velocity_gradient_in_force_pass();
-    for (int k = 0; k < n; ++k) {
-      const int i = list[k];
-      if (velocity)
-        for (int c = 0; c < GRADIENT_COMPONENTS; ++c) velocity_gradient_[i][c] += buf[m++];
-      if (density_gradient_requested_)
-        for (int c = 0; c < 3; ++c) density_gradient_[i][c] += buf[m++];
-      if (pressure_gradient_requested_)
-        for (int c = 0; c < 3; ++c) pressure_gradient_[i][c] += buf[m++];
-    }
+    for (int k = 0; k < n; ++k) visit_gradients(list[k], [&](double &g) { g += buf[m++]; });
     return;
   }
   for (int k = 0; k < n; ++k) {

@@ -359,6 +359,7 @@ class FixSPHGodunov : public Fix {
   void compute_fixed_h_gradients();
   bool gradients_over_kept_pairs() const;
   int gradient_comm_size() const;
+  template <class Visit> void visit_gradients(int i, Visit &&visit);
   bool velocity_gradient_in_force_pass() const;
   void update_boundary_velocities(bool refresh);
 };
