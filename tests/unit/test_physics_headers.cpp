@@ -460,24 +460,33 @@ int main()
     check(ws[3] == CubicSplineKernel<2>::value(rsq[3], h), "spline batch", ws[3], 0.0);
   }
 
-  // the fused batch of hfixed: W(r, h) and F(r, s h) from one exp per neighbour, for s = sqrt2
-  // and s = 1 (rsq up to (4.4 h)^2, past both supports). F is gradient_factors' to the last
-  // bit; W that of values() to round-off (measured 1.9e-16 of W(0) for s = sqrt2, exactly for
-  // s = 1); both vanish outside their supports. The spline forms are the two batches.
+  // the fused batch of hfixed: W(r, h), F(r, s h) and F(r, h) from one exp per neighbour, for
+  // s = sqrt2 and s = 1, in 2D and 3D (rsq up to (4.4 h)^2, past both supports). F(r, s h) is
+  // gradient_factors' to the last bit; W and F(r, h) those of values() and gradient_factors()
+  // to round-off (measured at most 1.9e-16 of W(0) and 2.1e-16 of F(0)); all vanish outside their
+  // supports. The spline forms are the separate batches.
   {
     double rsq[40], w[40], f[40], wref[40], fref[40];
     for (int k = 0; k < 40; ++k) rsq[k] = 0.5 * k * h * h;
     bool factors_equal = true, zeros = true;
     double worst = 0.0;
-    for (const double s : {std::sqrt(2.0), 1.0}) {
-      GaussianKernel<2>::values_and_gradient_factors(rsq, 40, h, s, w, f);
-      GaussianKernel<2>::values(rsq, 40, h, wref);
-      GaussianKernel<2>::gradient_factors(rsq, 40, s * h, fref);
+    auto compare = [&](auto kernel, double s) {
+      using K = decltype(kernel);
+      double fh[40], fhref[40];
+      K::values_and_gradient_factors(rsq, 40, h, s, w, f, fh);
+      K::values(rsq, 40, h, wref);
+      K::gradient_factors(rsq, 40, s * h, fref);
+      K::gradient_factors(rsq, 40, h, fhref);
       for (int k = 0; k < 40; ++k) {
         factors_equal = factors_equal && f[k] == fref[k];
-        worst = std::max(worst, std::fabs(w[k] - wref[k]) / GaussianKernel<2>::value(0.0, h));
-        if (wref[k] == 0.0) zeros = zeros && w[k] == 0.0;
+        worst = std::max(worst, std::fabs(w[k] - wref[k]) / K::value(0.0, h));
+        worst = std::max(worst, std::fabs(fh[k] - fhref[k]) / std::fabs(K::gradient_factor(0.0, h)));
+        if (wref[k] == 0.0) zeros = zeros && w[k] == 0.0 && fh[k] == 0.0;
       }
+    };
+    for (const double s : {std::sqrt(2.0), 1.0}) {
+      compare(GaussianKernel<3>(), s);
+      compare(GaussianKernel<2>(), s);    // last: w and f of 2D for the checks below
     }
     check(factors_equal, "fused batch: F equals gradient_factors", 0.0, 0.0);
     check_below("fused batch: W equals values", worst, 4e-16);
