@@ -11,7 +11,8 @@ import os
 import numpy as np
 import pytest
 
-from conftest import EXAMPLES, assert_same_columns, couette_on_ranks, lattice_commands, per_atom
+from conftest import (EXAMPLES, assert_same_columns, couette_on_ranks, lattice_commands, per_atom,
+                      run_lmp)
 from lammps import lammps
 from sphgodunov.couette import l2_error, profiles
 
@@ -124,3 +125,18 @@ def test_fixed_h_is_independent_of_the_number_of_ranks(tmp_path, nprocs, hydro):
                                                            "smoothing": "fixed"})
     # measured on 2 and 3 ranks: rho 2.0e-15, v 5.4e-16, x 2.2e-16, h exactly 0
     assert_same_columns(serial, parallel, ("x", "y", "vx", "vy", "d_rho", "d_h"), 2e-14)
+
+
+@pytest.mark.parametrize("factor, warns", [(0.7, True), (1.0, False)])
+def test_a_fixed_h_below_the_spacing_is_warned_of(tmp_path, factor, warns):
+    # H / (m/rho)^(1/d) plays the part of eta: below 1.4 times the limit where a particle's own
+    # weight sets its kernel (0.792 for the 2D Gaussian) the lattice's summation density is off
+    # by > 0.7%. At H = 0.7 dx the density sums to 1.03, so the ratio is 0.711 (measured)
+    path = tmp_path / "in.small_h"
+    path.write_text(lattice_commands(16, hub=f"hfixed {factor / 16}") +
+                    "pair_style sph/viscous/single-sum\npair_coeff * * 0.01\nrun 0\n")
+    result = run_lmp(["-in", str(path), "-log", "none", "-nocite"], cwd=str(tmp_path))
+    assert result.returncode == 0, result.stdout[-2000:]
+    assert ("WARNING: Fix sph/godunov hfixed" in result.stdout) == warns, result.stdout
+    if warns:
+        assert "hfixed 0.04375 is 0.711 times the spacing" in result.stdout

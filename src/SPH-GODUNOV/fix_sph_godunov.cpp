@@ -323,6 +323,7 @@ void FixSPHGodunov::init()
   if (!comm->ghost_velocity)
     error->all(FLERR, "Fix sph/godunov requires ghost velocities: use comm_modify vel yes");
   if (!force->pair) error->all(FLERR, "Fix sph/godunov requires a pair style of SPH-GODUNOV");
+  check_fixed_h_ = fixed_h_ > 0.0;
   collect_requests();    // the SPH styles' cutoff is this fix's, so the pair cutoff covers it
   // the SPH pair styles size atoms by radius for neighbor multi (Pair::finitecutflag), a
   // radius that only lists support keeps
@@ -1050,9 +1051,37 @@ template <class Kernel> void FixSPHGodunov::compute_fixed_h_density(const Kernel
     }
     rho[i] = sum[i] + mass(i) * self;
   }
+  if (check_fixed_h_) warn_if_fixed_h_is_small(kernel);
   last_iterations_ = nlocal > 0 ? 1 : 0;
   last_passes_ = last_iterated_ = nlocal;
   last_capped_ = last_outgrown_ = last_near_reach_ = 0;
+}
+
+/* ----------------------------------------------------------------------
+   hfixed, at the first density pass of a run: H against the spacing
+   (m/rho)^(1/d) of the sparsest fluid particle. H/(m/rho)^(1/d) plays the
+   part of eta, and below 1.4 times the limit where a particle's own weight
+   sets its kernel the density is off (the eta warning of the constructor)
+------------------------------------------------------------------------- */
+
+template <class Kernel> void FixSPHGodunov::warn_if_fixed_h_is_small(const Kernel &kernel)
+{
+  check_fixed_h_ = false;
+  const int dim = domain->dimension;
+  const double *rho = density();
+  double least = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (!(atom->mask[i] & frozen_groupbit_))
+      least = std::min(least, fixed_h_ / std::pow(particle_mass(i) / rho[i], 1.0 / dim));
+  double global = least;
+  MPI_Allreduce(&least, &global, 1, MPI_DOUBLE, MPI_MIN, world);
+  const double limit = 1.4 * std::pow(kernel.value(0.0, 1.0), 1.0 / dim);
+  if (global < limit && comm->me == 0)
+    error->warning(FLERR, "Fix sph/godunov hfixed {} is {:.3f} times the spacing (m/rho)^(1/d) "
+                   "of the sparsest particle, below {:.3f}, where a particle's own weight "
+                   "dominates its kernel and the summation density of a square lattice is "
+                   "off by more than 0.7%; use hfixed of at least the spacing", fixed_h_,
+                   global, limit);
 }
 
 /* ----------------------------------------------------------------------

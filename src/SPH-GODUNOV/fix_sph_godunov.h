@@ -261,6 +261,7 @@ class FixSPHGodunov : public Fix {
   int frozen_groupbit_;    // atoms that keep the rho and h they were given (blocks)
   bool hcap_;              // hold h at the cutoff's largest instead of stopping (hcap yes)
   double fixed_h_;         // > 0 (hfixed): every h is this, the density one sum, no iteration
+  bool check_fixed_h_ = false;    // hfixed: compare H with the spacing at a run's first pass
   bool support_lists_;     // lists support: size-based lists that follow each atom's support
   double margin_;          // lists support: W = (1 + margin) s h mutual
   double half_least_reach_;    // lists support: half the least reach W of the last build
@@ -348,6 +349,7 @@ class FixSPHGodunov : public Fix {
   NeighbourView full_neighbours() const;
   template <class Kernel> void compute_density(const Kernel &);
   template <class Kernel> void compute_fixed_h_density(const Kernel &);
+  template <class Kernel> void warn_if_fixed_h_is_small(const Kernel &);
   template <class Kernel> [[noreturn]] void stop_on_smoothing_length(int i, double h_needed,
                                                                      int neighbours);
   template <class Kernel, bool VELOCITY, bool DENSITY, bool PRESSURE, bool KEEP = false>
