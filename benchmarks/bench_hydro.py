@@ -105,11 +105,10 @@ def main():
     for n in args.sizes:
         dx = 1.0 / n
         fields = dict(shear_lattice(n), esph=0.9 * dx * dx, dt=0.1 * dx, steps=args.steps)
-        texts = [(name, OURS.format(pair=pair, extra="thermo_style custom step f_sph[7]", **fields))
-                 for name, pair in CASES.items()]
-        texts += [(name, OURS.format(pair=pair, extra="thermo_style custom step f_sph[7]",
-                                     **{**fields, "hub": f"hfixed {dx}"}))
-                  for name, pair in FIXED_H_CASES.items()]
+        ours = [(name, pair, "") for name, pair in CASES.items()] + \
+            [(name, pair, f"hfixed {dx}") for name, pair in FIXED_H_CASES.items()]
+        texts = [(name, OURS.format(pair=pair, extra="thermo_style custom step f_sph[7]",
+                                    **{**fields, "hub": hub})) for name, pair, hub in ours]
         fields["atom_style"] = "sph"
         texts += [(name, LAMMPS_SPH.format(pair=pair.format(h=fields["rc"] if width is None else width * dx),
                                            **fields)) for name, pair, width in LAMMPS_CASES]

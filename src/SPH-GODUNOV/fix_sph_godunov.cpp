@@ -59,8 +59,8 @@ static int gather_inside(double *const *x, const double *xi, const int *jlist, i
 
 FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kernel_(KernelKind::Gaussian), cutoff_(0.0), eta_(1.0),
-    mutual_factor_(std::sqrt(2.0)), htol_(1.0e-6), hiter_max_(50), frozen_groupbit_(0), hcap_(false), fixed_h_(0.0),
-    support_lists_(false), margin_(0.05), half_least_reach_(0.0), lists_before_h_(false),
+    mutual_factor_(std::sqrt(2.0)), htol_(1.0e-6), hiter_max_(50), frozen_groupbit_(0),
+    hcap_(false), fixed_h_(0.0), support_lists_(false), margin_(0.05), half_least_reach_(0.0), lists_before_h_(false),
     index_rho_(-1), index_u_(-1), index_h_(-1), sph_force_(nullptr), energy_rate_(nullptr),
     velocity_gradient_(nullptr), density_gradient_(nullptr), pressure_gradient_(nullptr),
     pressure_(nullptr), sound_speed_(nullptr), gradient_requested_(false),
@@ -72,8 +72,8 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     stage_gradient_pass_(-1),
     pressure_source_(nullptr), planner_(nullptr), nmax_(0), nmax_velocity_gradient_(0),
     nmax_density_gradient_(0), nmax_pressure_gradient_(0), nmax_hydro_(0),
-    comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), half_list_(nullptr), half_request_(nullptr),
-    viscous_scale_local_(0.0),
+    comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), half_list_(nullptr),
+    half_request_(nullptr), viscous_scale_local_(0.0),
     signal_scale_local_(0.0), last_iterations_(0), last_passes_(0), last_iterated_(0),
     last_capped_(0), last_outgrown_(0), last_near_reach_(0), centring_dt_(0.0)
 {
@@ -132,15 +132,10 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
   if (fixed_h_ > 0.0 && support_lists_)
     error->all(FLERR, "Fix sph/godunov hfixed {} and lists support do not combine: lists support "
                "follows each atom's adaptive h; use lists cutoff", fixed_h_);
-  if (fixed_h_ > 0.0) {
-    double support = 0.0;
-    SPHGodunov::with_kernel(kernel_, domain->dimension,
-                            [&](auto kernel) { support = decltype(kernel)::support; });
-    if (fixed_h_ * support * mutual_factor_ > cutoff_)
-      error->all(FLERR, "Fix sph/godunov hfixed {} needs a kernel support of {} > cutoff {}; "
-                 "raise the cutoff of fix sph/godunov", fixed_h_,
-                 fixed_h_ * support * mutual_factor_, cutoff_);
-  }
+  if (fixed_h_ * kernel_support() * mutual_factor_ > cutoff_)
+    error->all(FLERR, "Fix sph/godunov hfixed {} needs a kernel support of {} > cutoff {}; "
+               "raise the cutoff of fix sph/godunov", fixed_h_,
+               fixed_h_ * kernel_support() * mutual_factor_, cutoff_);
 
   // A particle alone in its kernel has rho = m W(0, h) = m w0 / h^d, so h = eta (m/rho)^(1/d)
   // maps h to eta w0^(-1/d) h: below eta = w0^(1/d) every h shrinks towards 0 before the
@@ -854,9 +849,7 @@ template <class Kernel> void FixSPHGodunov::compute_density(const Kernel &kernel
     const double mi = particle_mass(i);
 
     if (mask[i] & frozen_groupbit_) {
-      if (!(rho[i] > 0.0) || !std::isfinite(rho[i]))
-        error->one(FLERR, "Fix sph/godunov: atom {} keeps its density but has d_rho = {}; "
-                   "set it with the set command", atom->tag[i], rho[i]);
+      check_kept_density(i);
       if (h[i] <= 0.0) h[i] = eta_ * std::pow(mi / rho[i], inv_dim);
       if (h[i] > hmax)
         error->one(FLERR, "Fix sph/godunov: smoothing length {} of atom {} needs a kernel support "
@@ -984,13 +977,8 @@ template <class Kernel> void FixSPHGodunov::compute_fixed_h_density(const Kernel
   const double reach = Kernel::support * (keep ? mutual_factor_ : 1.0) * fixed_h_;
   const double limit = reach * reach;
   if (keep) {
-    kept_pairs_.pass = density_passes_ + 1;
-    kept_pairs_.list = {half_list_->inum, half_list_->ilist, half_list_->numneigh,
-                        half_list_->firstneigh};
-    kept_pairs_.first.resize(half_list_->inum + 1);
-    kept_pairs_.index.clear();
-    kept_pairs_.fi.clear();
-    kept_pairs_.fj.clear();
+    kept_pairs_.start(density_passes_ + 1, {half_list_->inum, half_list_->ilist,
+                                            half_list_->numneigh, half_list_->firstneigh});
     kept_gradient_factor_.clear();
   }
   const bool keep_gradient_factors = keep && gradients_over_kept_pairs();
@@ -1007,10 +995,6 @@ template <class Kernel> void FixSPHGodunov::compute_fixed_h_density(const Kernel
                                                            work_index_[k] = j;
                                                          });
     if (keep) {
-      if (work_factor_.size() < work_kernel_.size()) {
-        work_factor_.resize(work_kernel_.size());
-        work_gradient_factor_.resize(work_kernel_.size());
-      }
       Kernel::values_and_gradient_factors(
           work_rsq_.data(), ninside, fixed_h_, mutual_factor_, work_kernel_.data(),
           work_factor_.data(), keep_gradient_factors ? work_gradient_factor_.data() : nullptr);
@@ -1043,13 +1027,10 @@ template <class Kernel> void FixSPHGodunov::compute_fixed_h_density(const Kernel
   const double self = kernel.value(0.0, fixed_h_);
   for (int i = 0; i < nlocal; ++i) {
     h[i] = fixed_h_;
-    if (mask[i] & frozen_groupbit_) {
-      if (!(rho[i] > 0.0) || !std::isfinite(rho[i]))
-        error->one(FLERR, "Fix sph/godunov: atom {} keeps its density but has d_rho = {}; "
-                   "set it with the set command", atom->tag[i], rho[i]);
-      continue;
-    }
-    rho[i] = sum[i] + mass(i) * self;
+    if (mask[i] & frozen_groupbit_)
+      check_kept_density(i);
+    else
+      rho[i] = sum[i] + mass(i) * self;
   }
   if (check_fixed_h_) warn_if_fixed_h_is_small(kernel);
   last_iterations_ = nlocal > 0 ? 1 : 0;
@@ -1333,7 +1314,17 @@ void FixSPHGodunov::reserve_work(int neighbours)
 {
   if (static_cast<int>(work_index_.size()) >= neighbours) return;
   work_index_.resize(neighbours);
-  for (auto *buffer : {&work_rsq_, &work_mass_, &work_kernel_}) buffer->resize(neighbours);
+  for (auto *buffer : {&work_rsq_, &work_mass_, &work_kernel_, &work_factor_,
+                       &work_gradient_factor_})
+    buffer->resize(neighbours);
+}
+
+void FixSPHGodunov::check_kept_density(int i) const
+{
+  const double rho = density()[i];
+  if (!(rho > 0.0) || !std::isfinite(rho))
+    error->one(FLERR, "Fix sph/godunov: atom {} keeps its density but has d_rho = {}; "
+               "set it with the set command", atom->tag[i], rho);
 }
 
 void FixSPHGodunov::grow_work_arrays()

@@ -211,6 +211,16 @@ class FixSPHGodunov : public Fix {
     std::vector<std::size_t> first;
     std::vector<int> index;
     std::vector<double> fi, fj;
+    /// empty, to be filled for this density pass over this list
+    void start(bigint density_pass, const NeighbourView &pairs)
+    {
+      pass = density_pass;
+      list = pairs;
+      first.resize(pairs.inum + 1);
+      index.clear();
+      fi.clear();
+      fj.clear();
+    }
   };
   bool keeps_pair_factors() const
   {
@@ -337,6 +347,7 @@ class FixSPHGodunov : public Fix {
   void collect_requests();
   void grow_work_arrays();
   void reserve_work(int neighbours);    // the per-atom neighbour buffers
+  void check_kept_density(int i) const;    // an atom that keeps its density has a valid one
   void update_state();
   void check_state();
   void clear_pair_outputs();

@@ -120,12 +120,7 @@ class PairSPHBase : public Pair, public FixSPHGodunov::Client {
           kept.list.firstneigh == pairs.firstneigh;
       return;
     }
-    kept.pass = hub_->density_passes();
-    kept.list = pairs;
-    kept.first.resize(pairs.inum + 1);
-    kept.index.clear();
-    kept.fi.clear();
-    kept.fj.clear();
+    kept.start(hub_->density_passes(), pairs);
     for (int ii = 0; ii < pairs.inum; ++ii) {
       kept.first[ii] = kept.index.size();
       const int n = kernel_gradients_of_neighbours<Kernel, false>(pairs.ilist[ii], s, h);

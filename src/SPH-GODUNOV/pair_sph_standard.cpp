@@ -18,14 +18,14 @@
 using namespace LAMMPS_NS;
 
 PairSPHStandard::PairSPHStandard(LAMMPS *lmp) :
-    PairSPHHydroBase(lmp, "sph/standard"), alpha_(1.0), beta_(2.0)    // as in settings()
+    PairSPHHydroBase(lmp, "sph/standard"), alpha_(DEFAULT_ALPHA), beta_(DEFAULT_BETA)
 {
 }
 
 void PairSPHStandard::settings(int narg, char **arg)
 {
-  alpha_ = 1.0;    // the defaults, also on a second pair_style line of this style
-  beta_ = 2.0;
+  alpha_ = DEFAULT_ALPHA;    // the defaults, also on a second pair_style line of this style
+  beta_ = DEFAULT_BETA;
   begin_common_settings();
   int iarg = 0;
   while (iarg < narg) {

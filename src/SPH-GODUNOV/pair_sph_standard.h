@@ -28,6 +28,7 @@ class PairSPHStandard : public PairSPHHydroBase {
   void read_restart_settings(FILE *) override;
 
  private:
+  static constexpr double DEFAULT_ALPHA = 1.0, DEFAULT_BETA = 2.0;
   double alpha_, beta_;    // artificial viscosity coefficients
 
   template <class Kernel, bool ENERGY> void add_hydro_forces(const Kernel &);
