@@ -109,7 +109,7 @@ target_link_libraries(sphgodunovplugin PRIVATE sphgodunov_host Eigen3::Eigen)
 target_compile_definitions(sphgodunovplugin PRIVATE EIGEN_MPL2_ONLY)
 set_target_properties(sphgodunovplugin PROPERTIES PREFIX "" SUFFIX ".so"
                       CXX_VISIBILITY_PRESET hidden)
-target_compile_options(sphgodunovplugin PRIVATE -Wall -Wextra)
+target_compile_options(sphgodunovplugin PRIVATE -Wall -Wextra -fno-math-errno)
 # only the batch exp of the Gaussian kernel may use a vector exp; nothing is linked with
 # -ffast-math, so the floating-point mode of the process stays untouched
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

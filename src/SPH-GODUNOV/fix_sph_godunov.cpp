@@ -63,8 +63,9 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     hcap_(false), fixed_h_(0.0), support_lists_(false), margin_(0.05), half_least_reach_(0.0), lists_before_h_(false),
     index_rho_(-1), index_u_(-1), index_h_(-1), sph_force_(nullptr), energy_rate_(nullptr),
     velocity_gradient_(nullptr), density_gradient_(nullptr), pressure_gradient_(nullptr),
-    pressure_(nullptr), sound_speed_(nullptr), gradient_requested_(false),
-    density_gradient_requested_(false), pressure_gradient_requested_(false),
+    pressure_(nullptr), sound_speed_(nullptr), specific_volume_(nullptr),
+    gradient_requested_(false), density_gradient_requested_(false),
+    pressure_gradient_requested_(false), specific_volume_requested_(false),
     time_centring_requested_(false), gradient_form_(GradientForm::Symmetric),
     requester_viscous_(false), hydro_velocity_gradient_(false), viscous_substeps_(false),
     in_viscous_stage_(false), density_passes_(0), stage_force_(nullptr),
@@ -72,6 +73,7 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     stage_gradient_pass_(-1),
     pressure_source_(nullptr), planner_(nullptr), nmax_(0), nmax_velocity_gradient_(0),
     nmax_density_gradient_(0), nmax_pressure_gradient_(0), nmax_hydro_(0),
+    nmax_specific_volume_(0),
     comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), half_list_(nullptr),
     half_request_(nullptr), viscous_scale_local_(0.0),
     signal_scale_local_(0.0), last_iterations_(0), last_passes_(0), last_iterated_(0),
@@ -191,6 +193,7 @@ FixSPHGodunov::~FixSPHGodunov()
   memory->destroy(pressure_gradient_);
   memory->destroy(pressure_);
   memory->destroy(sound_speed_);
+  memory->destroy(specific_volume_);
   memory->destroy(stage_force_);
   memory->destroy(stage_energy_rate_);
 }
@@ -352,6 +355,7 @@ void FixSPHGodunov::init()
 void FixSPHGodunov::collect_requests()
 {
   gradient_requested_ = density_gradient_requested_ = pressure_gradient_requested_ = false;
+  specific_volume_requested_ = false;
   hydro_velocity_gradient_ = false;
   time_centring_requested_ = false;
   gradient_form_ = GradientForm::Symmetric;
@@ -635,6 +639,10 @@ void FixSPHGodunov::pre_force(int)
   if (pressure_source_)
     pressure_source_->pressure_and_sound_speed(nall, density(), internal_energy(), pressure_,
                                                sound_speed_);
+  if (specific_volume_requested_) {
+    const double *rho = density();
+    for (int i = 0; i < nall; ++i) specific_volume_[i] = 1.0 / rho[i];
+  }
 
   const bool velocity = velocity_gradient_in_force_pass();
   if (velocity || density_gradient_requested_ || pressure_gradient_requested_) {
@@ -1360,6 +1368,10 @@ void FixSPHGodunov::grow_work_arrays()
     memory->grow(pressure_, nmax_hydro_, "sphgodunov:pressure");
     memory->grow(sound_speed_, nmax_hydro_, "sphgodunov:sound_speed");
   }
+  if (specific_volume_requested_ && nmax > nmax_specific_volume_) {
+    nmax_specific_volume_ = nmax;
+    memory->grow(specific_volume_, nmax_specific_volume_, "sphgodunov:specific_volume");
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1544,7 +1556,7 @@ double FixSPHGodunov::memory_usage()
 {
   return (4.0 * nmax_ + (double) GRADIENT_COMPONENTS * nmax_velocity_gradient_ +
           3.0 * (nmax_density_gradient_ + nmax_pressure_gradient_) + 2.0 * nmax_hydro_ +
-          4.0 * nmax_stage_) *
+          nmax_specific_volume_ + 4.0 * nmax_stage_) *
       sizeof(double) +
       (kept_pairs_.first.capacity() + stage_gradient_first_.capacity()) * sizeof(std::size_t) +
       kept_pairs_.index.capacity() * sizeof(int) +

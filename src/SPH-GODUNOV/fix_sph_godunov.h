@@ -157,6 +157,9 @@ class FixSPHGodunov : public Fix {
   double **pressure_gradient() const { return pressure_gradient_; }    // [i][a], owned + ghost
   double *pressure() const { return pressure_; }          // owned + ghost, with a PressureSource
   double *sound_speed() const { return sound_speed_; }    // owned + ghost, with a PressureSource
+  /// 1/rho of owned and ghost atoms, for the styles that asked (request_specific_volume):
+  /// one division per atom and density pass, where the pair loops would divide per pair
+  const double *specific_volume() const { return specific_volume_; }
   double particle_mass(int i) const
   {
     return atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
@@ -191,6 +194,7 @@ class FixSPHGodunov : public Fix {
   void request_velocity_gradient(GradientForm, const char *requester);
   void request_density_gradient() { density_gradient_requested_ = true; }
   void request_pressure_gradient() { pressure_gradient_requested_ = true; }
+  void request_specific_volume() { specific_volume_requested_ = true; }
   /// second-order states look ahead by half a step: the first step of a run is planned first
   void request_time_centring() { time_centring_requested_ = true; }
   /// p and c every step, ghosts included, from this style's equation of state
@@ -283,7 +287,9 @@ class FixSPHGodunov : public Fix {
   double *energy_rate_;
   double **velocity_gradient_, **density_gradient_, **pressure_gradient_;
   double *pressure_, *sound_speed_;
+  double *specific_volume_;
   bool gradient_requested_, density_gradient_requested_, pressure_gradient_requested_;
+  bool specific_volume_requested_;
   bool time_centring_requested_;
   GradientForm gradient_form_;
   bool requester_viscous_;     // collect_requests: the client asking is viscous
@@ -311,7 +317,7 @@ class FixSPHGodunov : public Fix {
   std::vector<StepLimiter *> limiters_;
   std::vector<BoundaryVelocity *> boundaries_;
   int nmax_, nmax_velocity_gradient_, nmax_density_gradient_, nmax_pressure_gradient_;
-  int nmax_hydro_;
+  int nmax_hydro_, nmax_specific_volume_;
   CommStage comm_stage_;
   class NeighList *list_;
   class NeighList *half_list_;    // hfixed: the half list of the density sum

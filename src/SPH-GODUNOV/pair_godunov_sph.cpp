@@ -128,6 +128,7 @@ void PairGodunovSPH::add_requests(FixSPHGodunov &hub)
 {
   PairSPHHydroBase::add_requests(hub);
   hub.request_pair_factors();
+  hub.request_specific_volume();
   if (order_ == 2) {
     hub.request_velocity_gradient(FixSPHGodunov::GradientForm::Symmetric,
                                   "Pair style godunov/sph");
@@ -202,39 +203,64 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
   const int *type = atom->type;
   const bool shock_switch = shock_switch_;
   const auto particle_mass = hub_->particle_masses();
-  double signal_scale = std::numeric_limits<double>::infinity();
 
+  const double *gamma_of_type = gamma();
+  const double *vol = hub_->specific_volume();
+  const bool exact_solver = solver_ == SPHGodunov::RiemannSolverKind::Exact;
   double **x = atom->x;
   prepare_supported_pairs<Kernel>(s, h);
+  // the CFL scale min h / v_sig as the fraction signal_h / signal_v, compared by
+  // cross-multiplication (both positive), so that a pair does not divide for it
+  double signal_h = std::numeric_limits<double>::infinity(), signal_v = 1.0;
   const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
+    const double *xi = x[i], *vi = v[i];
     const double mi = particle_mass(i);
-    double force_i[3] = {0.0, 0.0, 0.0};
-    double energy_rate_i = 0.0;
-
     const SupportedPairs supported = supported_pairs<Kernel>(ii, i, s, h);
+    const PairBatch batch = pair_batch(supported.n);
+
+    // 1. the pairs that exchange anything, and their separations: the square roots and
+    // divisions of a loop of their own overlap, where each pair's states would wait for them
+    int n = 0;
     for (int k = 0; k < supported.n; k++) {
       const double fi = supported.fi[k], fj = supported.fj[k];
       if (fi == 0.0 && fj == 0.0) continue;
       const int j = supported.index[k];
-      double del[3] = {0.0, 0.0, 0.0}, rsq = 0.0;
+      const double *xj = x[j];
+      double rsq = 0.0;
       for (int b = 0; b < DIM; b++) {
-        del[b] = x[i][b] - x[j][b];
-        rsq += del[b] * del[b];
+        const double d = xi[b] - xj[b];
+        batch.del[DIM * n + b] = d;
+        rsq += d * d;
       }
-      const double r = std::sqrt(rsq);
-      if (r <= COINCIDENT_FRACTION * std::min(h[i], h[j])) {
+      const double coincident = COINCIDENT_FRACTION * std::min(h[i], h[j]);
+      if (rsq <= coincident * coincident) {
         counts_[COINCIDENT] += 1.0;
         continue;
       }
+      batch.index[n] = j;
+      batch.fi[n] = fi;
+      batch.fj[n] = fj;
+      batch.r[n++] = rsq;
+    }
+    for (int k = 0; k < n; k++) {
+      batch.r[k] = std::sqrt(batch.r[k]);
+      batch.inv_r[k] = 1.0 / batch.r[k];
+    }
+
+    // 2. the Riemann states of each pair on its axis (j left, i right)
+    for (int k = 0; k < n; k++) {
+      const int j = batch.index[k];
+      const double *vj = v[j];
+      const double r = batch.r[k], inv_r = batch.inv_r[k];
       double e[3] = {0.0, 0.0, 0.0};
-      for (int b = 0; b < DIM; b++) e[b] = del[b] / r;
+      for (int b = 0; b < DIM; b++) e[b] = batch.del[DIM * k + b] * inv_r;
 
       double vR = 0.0, vL = 0.0;
       for (int b = 0; b < DIM; b++) {
-        vR += v[i][b] * e[b];
-        vL += v[j][b] * e[b];
+        vR += vi[b] * e[b];
+        vL += vj[b] * e[b];
       }
       FluidState left{rho[j], vL, p[j]}, right{rho[i], vR, p[i]};
       double slope_rho_i = 0.0, slope_rho_j = 0.0;
@@ -285,50 +311,113 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
         }
       }
 
-      double pstar, ustar;
-      const double pmax = std::max(left.p, right.p);
-      if (!(pmax > 0.0)) {
-        pstar = 0.0;    // pressure-free gas on both sides
-        ustar = 0.5 * (vL + vR);
-        counts_[FLOORED] += 1.0;
-      } else {
-        const double floor = SPHGodunov::RIEMANN_PRESSURE_FLOOR * pmax;
-        left.p = std::max(left.p, floor);
-        right.p = std::max(right.p, floor);
-        const double pair_gamma =
-            isothermal_cs_ > 0.0 ? 1.0 : 0.5 * (gamma()[type[i]] + gamma()[type[j]]);
-        const SPHGodunov::RiemannResult star =
-            SPHGodunov::solve_riemann(solver_, left, right, pair_gamma, tolerance_,
-                                      max_iterations_);
-        pstar = star.p;
-        ustar = star.u;
-        if (!star.converged) counts_[NOT_CONVERGED] += 1.0;
-        if (star.vacuum) counts_[VACUUM] += 1.0;
-        if (star.floored) counts_[FLOORED] += 1.0;
+      // signal speed of the pair for the CFL limit
+      const double approach = std::min(0.0, vR - vL);
+      const double speed = c[i] + c[j] - approach;
+      const double h_min = std::min(h[i], h[j]);
+      if (h_min * signal_v < signal_h * speed) {
+        signal_h = h_min;
+        signal_v = speed;
       }
 
-      const auto vol = SPHGodunov::pair_volumes(volume_, rho[i], rho[j], r, h[i], h[j],
-                                                slope_rho_i, slope_rho_j);
-      const double bracket = vol.at_hi * fi + vol.at_hj * fj;
+      batch.slope_rho_i[k] = slope_rho_i;
+      batch.slope_rho_j[k] = slope_rho_j;
+      batch.rho_left[k] = left.rho;
+      batch.u_left[k] = left.u;
+      batch.p_left[k] = left.p;
+      batch.rho_right[k] = right.rho;
+      batch.u_right[k] = right.u;
+      batch.p_right[k] = right.p;
+      batch.gamma[k] =
+          isothermal_cs_ > 0.0 ? 1.0 : 0.5 * (gamma_of_type[type[i]] + gamma_of_type[type[j]]);
+      batch.u_mean[k] = 0.5 * (vL + vR);
+    }
+
+    // 3. the star states: the exact solver's weak jumps all at once, the others pair by pair
+    const SPHGodunov::RiemannPairBatch states{batch.rho_left, batch.u_left,  batch.p_left,
+                                              batch.rho_right, batch.u_right, batch.p_right,
+                                              batch.gamma};
+    if (exact_solver)
+      SPHGodunov::acoustic_star_states(states, n, tolerance_, batch.pstar, batch.ustar,
+                                       batch.weak);
+    for (int k = 0; k < n; k++) {
+      if (exact_solver && batch.weak[k] != 0.0) continue;
+      FluidState left{batch.rho_left[k], batch.u_left[k], batch.p_left[k]};
+      FluidState right{batch.rho_right[k], batch.u_right[k], batch.p_right[k]};
+      const double pmax = std::max(left.p, right.p);
+      if (!(pmax > 0.0)) {
+        batch.pstar[k] = 0.0;    // pressure-free gas on both sides
+        batch.ustar[k] = batch.u_mean[k];
+        counts_[FLOORED] += 1.0;
+        continue;
+      }
+      // a weak jump is above these floors, so that the batch above needs none
+      const double floor = SPHGodunov::RIEMANN_PRESSURE_FLOOR * pmax;
+      left.p = std::max(left.p, floor);
+      right.p = std::max(right.p, floor);
+      const SPHGodunov::RiemannResult star = SPHGodunov::solve_riemann(
+          solver_, left, right, batch.gamma[k], tolerance_, max_iterations_);
+      batch.pstar[k] = star.p;
+      batch.ustar[k] = star.u;
+      if (!star.converged) counts_[NOT_CONVERGED] += 1.0;
+      if (star.vacuum) counts_[VACUUM] += 1.0;
+      if (star.floored) counts_[FLOORED] += 1.0;
+    }
+
+    // 4. the forces and the work of eqs. (6)-(7)
+    double force_i[3] = {0.0, 0.0, 0.0};
+    double energy_rate_i = 0.0;
+    for (int k = 0; k < n; k++) {
+      const int j = batch.index[k];
+      const double *del = batch.del + DIM * k;
+      const auto v2 = SPHGodunov::pair_volumes(volume_, vol[i], vol[j], batch.r[k],
+                                               batch.inv_r[k], h[i], h[j], batch.slope_rho_i[k],
+                                               batch.slope_rho_j[k]);
+      const double bracket = v2.at_hi * batch.fi[k] + v2.at_hj * batch.fj[k];
+      const double pstar = batch.pstar[k];
       const double mj = particle_mass(j);
       const double fpair = mi * mj * pstar * bracket;    // f_i = - fpair (x_i - x_j)
       for (int b = 0; b < DIM; b++) force_i[b] -= fpair * del[b];
-      const double work = pstar * ustar * bracket * r;    // v*_ij . bracket P*
+      const double work = pstar * batch.ustar[k] * bracket * batch.r[k];    // v*_ij . bracket P*
       if (ENERGY) energy_rate_i -= mj * work;
       if (newton_pair || j < nlocal) {
         for (int b = 0; b < DIM; b++) f[j][b] += fpair * del[b];
         if (ENERGY) dedt[j] += mi * work;
       }
-
-      // signal speed of the pair for the CFL limit
-      const double approach = std::min(0.0, vR - vL);
-      signal_scale = std::min(signal_scale, std::min(h[i], h[j]) / (c[i] + c[j] - approach));
     }
-
     for (int b = 0; b < DIM; b++) f[i][b] += force_i[b];
     if (ENERGY) dedt[i] += energy_rate_i;
   }
-  hub_->report_signal_timescale(signal_scale);
+  hub_->report_signal_timescale(signal_h / signal_v);
+}
+
+/* ----------------------------------------------------------------------
+   the arrays of one atom's pairs, for at least n pairs; they grow with the
+   largest neighbourhood seen and are not freed between steps
+------------------------------------------------------------------------- */
+
+PairGodunovSPH::PairBatch PairGodunovSPH::pair_batch(int n)
+{
+  if (n > batch_capacity_) {
+    batch_capacity_ = n;
+    batch_index_.resize(n);
+    batch_values_.resize(static_cast<std::size_t>(BATCH_COLUMNS) * n);
+  }
+  double *column = batch_values_.data();
+  auto next = [&](int width) {
+    double *start = column;
+    column += static_cast<std::size_t>(width) * batch_capacity_;
+    return start;
+  };
+  PairBatch batch;
+  batch.index = batch_index_.data();
+  batch.del = next(3);
+  for (double **scalar : {&batch.r, &batch.inv_r, &batch.fi, &batch.fj, &batch.slope_rho_i,
+                          &batch.slope_rho_j, &batch.rho_left, &batch.u_left, &batch.p_left,
+                          &batch.rho_right, &batch.u_right, &batch.p_right, &batch.gamma,
+                          &batch.u_mean, &batch.pstar, &batch.ustar, &batch.weak})
+    *scalar = next(1);
+  return batch;
 }
 
 /* ---------------------------------------------------------------------- */

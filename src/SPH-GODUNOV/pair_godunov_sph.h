@@ -19,6 +19,8 @@ PairStyle(godunov/sph,PairGodunovSPH);
 #include "sph_slope_limiter.h"
 #include "sph_volume.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class PairGodunovSPH : public PairSPHHydroBase {
@@ -43,6 +45,24 @@ class PairGodunovSPH : public PairSPHHydroBase {
   double tolerance_;                     // relative tolerance of the Riemann iteration
   int max_iterations_;
   double counts_[NSAFEGUARDS];
+
+  /// The pairs of one atom i between the three passes of its pair loop (the states, the
+  /// Riemann solutions, the forces), in arrays, so that the Riemann solutions of the weak
+  /// jumps run as one loop (SPHGodunov::acoustic_star_states)
+  struct PairBatch {
+    int *index;      // j
+    double *del;     // x_i - x_j, DIM per pair
+    double *r, *inv_r, *fi, *fj, *slope_rho_i, *slope_rho_j;
+    double *rho_left, *u_left, *p_left, *rho_right, *u_right, *p_right, *gamma;
+    double *u_mean;    // (v_i + v_j) . e / 2, u* of a pressure-free pair
+    double *pstar, *ustar;
+    double *weak;    // 1: the exact solver's weak jump, pstar and ustar set by the batch
+  };
+  static constexpr int BATCH_COLUMNS = 20;    // del (3) and the 17 scalar columns
+  int batch_capacity_ = 0;
+  std::vector<int> batch_index_;
+  std::vector<double> batch_values_;
+  PairBatch pair_batch(int n);    // the arrays for at least n pairs
 
   void reset_settings();    // the defaults of every keyword
 

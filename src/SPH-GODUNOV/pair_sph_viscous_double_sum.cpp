@@ -98,6 +98,7 @@ void PairSPHViscousDoubleSum::settings(int narg, char **arg)
 void PairSPHViscousDoubleSum::add_requests(FixSPHGodunov &hub)
 {
   hub.request_pair_factors();
+  hub.request_specific_volume();
   hub.request_velocity_gradient(static_cast<FixSPHGodunov::GradientForm>(gradient_form_),
                                 "Pair style sph/viscous/double-sum");
 }
@@ -158,6 +159,7 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double *rho = hub_->density();
+  const double *vol = hub_->specific_volume();
   const double *h = hub_->smoothing_length();
   double *dedt = hub_->energy_rate();
   const double s = hub_->mutual_smoothing_factor();
@@ -170,6 +172,7 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
     const double *sigma_i = sigma_[i];
+    const double *xi = x[i];
     const double mi = particle_mass(i);
     double force_i[3] = {0.0, 0.0, 0.0};
     double energy_rate_i = 0.0;
@@ -181,15 +184,16 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
       const int j = supported.index[k];
       double del[3] = {0.0, 0.0, 0.0}, rsq = 0.0;
       for (int b = 0; b < DIM; b++) {
-        del[b] = x[i][b] - x[j][b];
+        del[b] = xi[b] - x[j][b];
         rsq += del[b] * del[b];
       }
 
-      const auto vol =
-          SPHGodunov::pair_volumes(volume_, rho[i], rho[j], std::sqrt(rsq), h[i], h[j]);
+      const double r = std::sqrt(rsq);
+      const auto v2 = SPHGodunov::pair_volumes(volume_, vol[i], vol[j], r,
+                                               SPHGodunov::inverse_separation(r), h[i], h[j]);
       const auto eta = pair_viscosity(i, j);
-      const double ci = eta.at_i * vol.at_hi * fi;
-      const double cj = eta.at_j * vol.at_hj * fj;
+      const double ci = eta.at_i * v2.at_hi * fi;
+      const double cj = eta.at_j * v2.at_hj * fj;
       // zigzag c: the share c of the single-sum operator, which damps the odd-even mode
       const double single_sum =
           BLEND ? zigzag_ * SPHGodunov::single_sum_coefficient(eta.at_i, eta.at_j, rho[i], rho[j], fi, fj)

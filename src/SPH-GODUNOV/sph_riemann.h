@@ -78,71 +78,126 @@ namespace detail {
     return {0.0, u, 0, true, true, false};
   }
 
+  /// The acoustic (linearised) star state p, u, riemann_exact's first guess, and whether it
+  /// is riemann_exact's answer: it differs from the exact one by O(jump^2), below the
+  /// tolerance when the relative jump J = max(|dp|/max p, |du|/min c) is below its square
+  /// root (tested as dp^2 < tol max(p)^2 and du^2 rho < tol gamma p on both sides, without
+  /// divisions). Such a jump opens no vacuum, which needs (gamma - 1) du >= 2 (cL + cR)
+  /// >= 4 min c, as long as (gamma - 1)^2 tol < 16. CL, CR: the Lagrangian sound speeds
+  /// rho c = sqrt(gamma p rho). Without branches, so that a loop of it vectorises.
+  inline bool acoustic_star_state(const FluidState &L, const FluidState &R, double gamma,
+                                  double tolerance, double &CL, double &CR, double &p,
+                                  double &u)
+  {
+    CL = std::sqrt(gamma * L.p * L.rho);
+    CR = std::sqrt(gamma * R.p * R.rho);
+    const double inv_CLR = 1.0 / (CL + CR);
+    p = (CR * L.p + CL * R.p - CL * CR * (R.u - L.u)) * inv_CLR;
+    u = (CL * L.u + CR * R.u + L.p - R.p) * inv_CLR;
+    const double dp = R.p - L.p, du = R.u - L.u, du2 = du * du;
+    const double pmax = std::max(L.p, R.p);
+    return (dp * dp < tolerance * pmax * pmax) & (du2 * L.rho < tolerance * gamma * L.p) &
+        (du2 * R.rho < tolerance * gamma * R.p) & (p > RIEMANN_PRESSURE_FLOOR * pmax) &
+        ((gamma - 1.0) * (gamma - 1.0) * tolerance < 16.0);
+  }
+
+  /// riemann_exact past its weak-jump test: the vacuum test, the two-rarefaction guess when
+  /// the acoustic one p is below both pressures, and Newton steps. Kept out of line, so that
+  /// the weak-jump test, which decides most pairs of a smooth flow, inlines into the pair loop.
+  [[gnu::noinline]] inline RiemannResult riemann_exact_iterated(const FluidState &L,
+                                                                const FluidState &R,
+                                                                double gamma, double tolerance,
+                                                                int max_iterations, double CL,
+                                                                double CR, double p)
+  {
+    const double floor = RIEMANN_PRESSURE_FLOOR * std::max(L.p, R.p);
+    const double cL = CL / L.rho, cR = CR / R.rho;
+    if (opens_vacuum(L, R, gamma, cL, cR)) return vacuum(L, R, gamma, cL, cR);
+    if (p < std::min(L.p, R.p)) {
+      // both waves are rarefactions: this guess is then the exact solution
+      if (gamma == 1.0) {
+        p = std::exp((L.u - R.u + cL * std::log(L.p) + cR * std::log(R.p)) / (cL + cR));
+      } else {
+        const double a = 0.5 * (gamma - 1.0) / gamma;
+        p = std::pow((cL + cR - 0.5 * (gamma - 1.0) * (R.u - L.u)) /
+                         (cL / std::pow(L.p, a) + cR / std::pow(R.p, a)),
+                     1.0 / a);
+      }
+    }
+    p = std::max(p, floor);
+
+    // Newton steps; u* is formed with the wave speeds of the last step (an O(tolerance) change)
+    RiemannResult result{p, 0.0, 0, false, false, false};
+    for (int k = 0; k < max_iterations; ++k) {
+      double WL, ZL, WR, ZR;
+      wave(p, L, gamma, WL, ZL);
+      wave(p, R, gamma, WR, ZR);
+      const double uL = L.u - (p - L.p) / WL;
+      const double uR = R.u + (p - R.p) / WR;
+      const double pnew = std::max(p - ZL * ZR * (uR - uL) / (ZL + ZR), floor);
+      result.iterations = k + 1;
+      result.u = (ZL * uL + ZR * uR) / (ZL + ZR);
+      // Newton converges quadratically: the error of pnew is about (pnew - p)^2 / p* (the
+      // wave curves' relative curvature is below 1), so a step of sqrt(tolerance/4) suffices
+      const double step = std::fabs(pnew - p) / pnew;
+      const bool done = step * step <= 0.25 * tolerance;
+      p = pnew;
+      if (done) {
+        result.converged = true;
+        break;
+      }
+    }
+    result.p = p;
+    result.floored = p <= floor;
+    return result;
+  }
+
 }    // namespace detail
 
 /// Exact solver by Newton iteration on the Lagrangian wave curves (van Leer 1997): acoustic
-/// first guess, which is the answer for a weak jump; else the vacuum test, the two-rarefaction
-/// guess when the acoustic one is below both pressures, and Newton steps.
+/// first guess, which is the answer for a weak jump; else detail::riemann_exact_iterated.
 inline RiemannResult riemann_exact(const FluidState &L, const FluidState &R, double gamma,
                                    double tolerance, int max_iterations)
 {
-  const double floor = RIEMANN_PRESSURE_FLOOR * std::max(L.p, R.p);
-  // Lagrangian sound speeds rho c = sqrt(gamma p rho)
-  const double CL = std::sqrt(gamma * L.p * L.rho), CR = std::sqrt(gamma * R.p * R.rho);
-  const double inv_CLR = 1.0 / (CL + CR);
-  double p = (CR * L.p + CL * R.p - CL * CR * (R.u - L.u)) * inv_CLR;
+  double CL, CR, p, u;
+  if (detail::acoustic_star_state(L, R, gamma, tolerance, CL, CR, p, u))
+    return {p, u, 0, true, false, false};
+  return detail::riemann_exact_iterated(L, R, gamma, tolerance, max_iterations, CL, CR, p);
+}
 
-  // weak jumps: the acoustic (linearised) solution differs from the exact one by O(jump^2),
-  // below the tolerance when the relative jump J = max(|dp|/max p, |du|/min c) is below its
-  // square root (tested as dp^2 < tol max(p)^2 and du^2 rho < tol gamma p on both sides,
-  // without divisions). Such a jump opens no vacuum, which needs (gamma - 1) du >= 2 (cL + cR)
-  // >= 4 min c, as long as (gamma - 1)^2 tol < 16.
-  const double dp = R.p - L.p, du = R.u - L.u, du2 = du * du;
-  const double pmax = std::max(L.p, R.p);
-  if (dp * dp < tolerance * pmax * pmax && du2 * L.rho < tolerance * gamma * L.p &&
-      du2 * R.rho < tolerance * gamma * R.p && p > floor &&
-      (gamma - 1.0) * (gamma - 1.0) * tolerance < 16.0)
-    return {p, (CL * L.u + CR * R.u + L.p - R.p) * inv_CLR, 0, true, false, false};
+/// The states of n pairs in arrays (left: the neighbour j, right: the host i) with each
+/// pair's gamma, for the batch below.
+struct RiemannPairBatch {
+  const double *rho_left, *u_left, *p_left, *rho_right, *u_right, *p_right, *gamma;
+};
 
-  const double cL = CL / L.rho, cR = CR / R.rho;
-  if (detail::opens_vacuum(L, R, gamma, cL, cR)) return detail::vacuum(L, R, gamma, cL, cR);
-  if (p < std::min(L.p, R.p)) {
-    // both waves are rarefactions: this guess is then the exact solution
-    if (gamma == 1.0) {
-      p = std::exp((L.u - R.u + cL * std::log(L.p) + cR * std::log(R.p)) / (cL + cR));
-    } else {
-      const double a = 0.5 * (gamma - 1.0) / gamma;
-      p = std::pow((cL + cR - 0.5 * (gamma - 1.0) * (R.u - L.u)) /
-                       (cL / std::pow(L.p, a) + cR / std::pow(R.p, a)),
-                   1.0 / a);
-    }
+/// riemann_exact's weak-jump branch for n pairs at once: weak[k] = 1.0 where the jump is weak,
+/// and p[k], u[k] are then riemann_exact's answer to the last bit; the other pairs need
+/// riemann_exact itself. One loop without branches, so that the compiler vectorises it and
+/// the pairs' square roots and divisions overlap (a pair loop that solves as it goes waits
+/// for each pair's chain of them).
+inline void acoustic_star_states(const RiemannPairBatch &batch, int n, double tolerance,
+                                 double *__restrict p, double *__restrict u,
+                                 double *__restrict weak)
+{
+  // restrict: the compiler gives up on the run-time checks that 7 inputs and 3 outputs
+  // do not overlap
+  const double *__restrict rho_left = batch.rho_left, *__restrict u_left = batch.u_left,
+                           *__restrict p_left = batch.p_left;
+  const double *__restrict rho_right = batch.rho_right, *__restrict u_right = batch.u_right,
+                           *__restrict p_right = batch.p_right, *__restrict gamma = batch.gamma;
+  for (int k = 0; k < n; ++k) {
+    // the star state in locals and a double flag: writing through references into p and u,
+    // or a flag of another width, keeps the compiler from vectorising the loop for SSE2
+    double CL, CR, pk, uk;
+    weak[k] = detail::acoustic_star_state({rho_left[k], u_left[k], p_left[k]},
+                                          {rho_right[k], u_right[k], p_right[k]}, gamma[k],
+                                          tolerance, CL, CR, pk, uk)
+        ? 1.0
+        : 0.0;
+    p[k] = pk;
+    u[k] = uk;
   }
-  p = std::max(p, floor);
-
-  // Newton steps; u* is formed with the wave speeds of the last step (an O(tolerance) change)
-  RiemannResult result{p, 0.0, 0, false, false, false};
-  for (int k = 0; k < max_iterations; ++k) {
-    double WL, ZL, WR, ZR;
-    detail::wave(p, L, gamma, WL, ZL);
-    detail::wave(p, R, gamma, WR, ZR);
-    const double uL = L.u - (p - L.p) / WL;
-    const double uR = R.u + (p - R.p) / WR;
-    const double pnew = std::max(p - ZL * ZR * (uR - uL) / (ZL + ZR), floor);
-    result.iterations = k + 1;
-    result.u = (ZL * uL + ZR * uR) / (ZL + ZR);
-    // Newton converges quadratically: the error of pnew is about (pnew - p)^2 / p* (the wave
-    // curves' relative curvature is below 1), so a step of sqrt(tolerance/4) suffices
-    const double step = std::fabs(pnew - p) / pnew;
-    const bool done = step * step <= 0.25 * tolerance;
-    p = pnew;
-    if (done) {
-      result.converged = true;
-      break;
-    }
-  }
-  result.p = p;
-  result.floored = p <= floor;
-  return result;
 }
 
 /// HLLC (Toro, Spruce & Speares 1994; Toro 2009, Sec. 10.6) without iteration. The waves'

@@ -54,9 +54,9 @@ constexpr double SLOPE_ROUNDOFF = 1.0e-10;
 inline void inutsuka_velocity_slopes(double &slope_i, double &slope_j, double separation,
                                      double scale)
 {
-  const double roundoff = SLOPE_ROUNDOFF * scale / separation;
-  if (std::fabs(slope_i) < roundoff) slope_i = 0.0;
-  if (std::fabs(slope_j) < roundoff) slope_j = 0.0;
+  const double roundoff = SLOPE_ROUNDOFF * scale;    // compared with |slope| separation
+  if (std::fabs(slope_i) * separation < roundoff) slope_i = 0.0;
+  if (std::fabs(slope_j) * separation < roundoff) slope_j = 0.0;
   if (slope_i * slope_j < 0.0) slope_i = slope_j = 0.0;
 }
 

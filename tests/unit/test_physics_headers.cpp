@@ -218,6 +218,45 @@ static void hllc_tests()
   check(via.p == direct.p && via.u == direct.u, "solve_riemann dispatches HLLC", via.p, direct.p);
 }
 
+// the batch of weak jumps (acoustic_star_states) against riemann_exact pair by pair: the
+// random pairs, whose jumps are strong, and as many weak ones (the right state a relative
+// perturbation of the left one of 1e-2 to 1e-6), at the default tolerance 1e-6
+static void acoustic_batch_tests()
+{
+  const int n = 2 * RandomPairs::count;
+  std::vector<double> columns(7 * n);
+  double *rl = columns.data(), *ul = rl + n, *pl = ul + n, *rr = pl + n, *ur = rr + n,
+         *pr = ur + n, *g = pr + n;
+  RandomPairs pairs;
+  for (int k = 0; k < n; ++k) {
+    double gamma, scale;
+    FluidState l, r;
+    pairs.next(k, gamma, l, r, scale);
+    if (k % 2) {    // weak: the left state perturbed by up to +-size in each variable
+      const double size = std::pow(10.0, -2.0 - 4.0 * pairs.uniform());
+      r = {l.rho * (1.0 + size * (2 * pairs.uniform() - 1)), l.u + size * scale * (2 * pairs.uniform() - 1),
+           l.p * (1.0 + size * (2 * pairs.uniform() - 1))};
+    }
+    rl[k] = l.rho, ul[k] = l.u, pl[k] = l.p, rr[k] = r.rho, ur[k] = r.u, pr[k] = r.p, g[k] = gamma;
+  }
+  std::vector<double> p(n), u(n), weak(n);
+  acoustic_star_states({rl, ul, pl, rr, ur, pr, g}, n, 1e-6, p.data(), u.data(), weak.data());
+  int weak_count = 0, mismatches = 0;
+  for (int k = 0; k < n; ++k) {
+    const RiemannResult one = riemann_exact({rl[k], ul[k], pl[k]}, {rr[k], ur[k], pr[k]}, g[k],
+                                            1e-6, 40);
+    const bool acoustic = one.iterations == 0 && !one.vacuum;
+    weak_count += weak[k] != 0.0;
+    // a weak pair is the solver's acoustic answer to the last bit; every other pair iterates
+    mismatches += acoustic != (weak[k] != 0.0) || (acoustic && (p[k] != one.p || u[k] != one.u));
+  }
+  std::printf("acoustic batch: %d of %d pairs weak\n", weak_count, n);
+  check(mismatches == 0, "acoustic batch is riemann_exact pair by pair", mismatches, 0);
+  // measured: 13820 weak pairs, all of them at most the 20000 perturbed ones
+  check(weak_count > n / 4 && weak_count <= n / 2, "acoustic batch finds the weak pairs",
+        weak_count, n / 2);
+}
+
 static void riemann_tests()
 {
   struct Case {
@@ -297,6 +336,8 @@ static void riemann_tests()
     worst_u = std::max(worst_u, std::fabs(loose.u - tight.u) / scale);
     total_iterations += loose.iterations;
   }
+  acoustic_batch_tests();
+
   check(worst_p < 1e-6, "random pairs: p* within the tolerance", worst_p, 1e-6);
   check(worst_u < 1e-6, "random pairs: u* within the tolerance", worst_u, 1e-6);
   std::printf("random pairs at tol 1e-6: p* error %.2e, u* error %.2e, %.2f iterations on average\n",
@@ -498,16 +539,25 @@ int main()
   }
 
   // V^2_ij: equal volumes give V^2; the linear profile adds (slope h/2)^2; point is 1/rho^2
-  check_below("volume equal", volume_squared_linear(0.5, 0.5, 0.1, 0.2) - 0.25, 1e-16);
+  // (the forms take the specific volumes 1/rho and the inverse separation)
+  check_below("volume equal", volume_squared_linear(0.5, 0.5, 1.0 / 0.1, 0.2) - 0.25, 1e-16);
   const double c = (1.0 - 0.5) / 0.1, d = 0.75;
-  check_below("volume linear", volume_squared_linear(1.0, 0.5, 0.1, 0.2) - (d * d + c * c * 0.01), 1e-15);
-  check_below("volume zero separation", volume_squared_linear(1.0, 0.5, 0.0, 0.2) - d * d, 1e-15);
-  const PairVolumes point = pair_volumes(VolumeInterpolation::Point, 2.0, 4.0, 0.1, 0.2, 0.3);
+  check_below("volume linear",
+              volume_squared_linear(1.0, 0.5, 1.0 / 0.1, 0.2) - (d * d + c * c * 0.01), 1e-15);
+  check(inverse_separation(0.0) == 0.0 && inverse_separation(0.25) == 4.0,
+        "inverse separation, 0 for coincident particles", inverse_separation(0.0), 0.0);
+  check_below("volume zero separation",
+              volume_squared_linear(1.0, 0.5, inverse_separation(0.0), 0.2) - d * d, 1e-15);
+  const PairVolumes point =
+      pair_volumes(VolumeInterpolation::Point, 0.5, 0.25, 0.1, 1.0 / 0.1, 0.2, 0.3);
   check_below("volume point i", point.at_hi - 0.25, 1e-16);
   check_below("volume point j", point.at_hj - 0.0625, 1e-16);
-  const PairVolumes lin = pair_volumes(VolumeInterpolation::Linear, 2.0, 4.0, 0.1, 0.2, 0.3);
+  const PairVolumes lin =
+      pair_volumes(VolumeInterpolation::Linear, 0.5, 0.25, 0.1, 1.0 / 0.1, 0.2, 0.3);
   check_below("volume linear symmetric in i,j but for h",
-              lin.at_hi - volume_squared_linear(0.5, 0.25, 0.1, 0.2), 1e-16);
+              lin.at_hi - volume_squared_linear(0.5, 0.25, 1.0 / 0.1, 0.2), 1e-16);
+  check_below("volume linear at h_j",
+              lin.at_hj - volume_squared_linear(0.5, 0.25, 1.0 / 0.1, 0.3), 1e-16);
 
   // cubic: recovers V(s) = D + C s + B s^2 + A s^3 from its end values and slopes, and the
   // Gaussian moments; a linear V gives the linear form; opposite end slopes fall back to it;
@@ -524,8 +574,8 @@ int main()
     const double secant = (0.5 - 0.25) / 0.1;
     check_below("cubic of a linear V",
                 volume_squared_cubic(0.5, 0.25, secant, secant, 0.1, 0.2) -
-                    volume_squared_linear(0.5, 0.25, 0.1, 0.2), 1e-15);
-    check(volume_squared_cubic(0.5, 0.25, -1.0, 2.0, 0.1, 0.2) == volume_squared_linear(0.5, 0.25, 0.1, 0.2),
+                    volume_squared_linear(0.5, 0.25, 1.0 / 0.1, 0.2), 1e-15);
+    check(volume_squared_cubic(0.5, 0.25, -1.0, 2.0, 0.1, 0.2) == volume_squared_linear(0.5, 0.25, 1.0 / 0.1, 0.2),
           "cubic opposite slopes -> linear", 0.0, 0.0);
     check(volume_squared_cubic(0.5, 0.25, -1e-18, 2.0, 0.1, 0.2) == volume_squared_cubic(0.5, 0.25, 0.0, 2.0, 0.1, 0.2),
           "cubic round-off slope", 0.0, 0.0);
