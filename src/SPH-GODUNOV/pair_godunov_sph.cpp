@@ -222,34 +222,29 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
 
     // 1. the pairs that exchange anything, and their separations: the square roots and
     // divisions of a loop of their own overlap, where each pair's states would wait for them
-    int n = 0;
-    for (int k = 0; k < supported.n; k++) {
-      const double fi = supported.fi[k], fj = supported.fj[k];
-      if (fi == 0.0 && fj == 0.0) continue;
-      const int j = supported.index[k];
-      const double *xj = x[j];
-      double rsq = 0.0;
-      for (int b = 0; b < DIM; b++) {
-        const double d = xi[b] - xj[b];
-        batch.del[DIM * n + b] = d;
-        rsq += d * d;
-      }
-      const double coincident = COINCIDENT_FRACTION * std::min(h[i], h[j]);
-      if (rsq <= coincident * coincident) {
-        counts_[COINCIDENT] += 1.0;
-        continue;
-      }
-      batch.index[n] = j;
-      batch.fi[n] = fi;
-      batch.fj[n] = fj;
-      batch.r[n++] = rsq;
-    }
-    for (int k = 0; k < n; k++) {
+    const int n = gather_separations<DIM>(
+        supported, xi, batch.index, batch.fi, batch.fj, batch.del, batch.r,
+        [&](int j, double rsq) {
+          const double coincident = COINCIDENT_FRACTION * std::min(h[i], h[j]);
+          if (rsq > coincident * coincident) return true;
+          counts_[COINCIDENT] += 1.0;
+          return false;
+        });
+    for (int k = 0; k < n; k++) {    // batch.r held r^2
       batch.r[k] = std::sqrt(batch.r[k]);
       batch.inv_r[k] = 1.0 / batch.r[k];
     }
 
-    // 2. the Riemann states of each pair on its axis (j left, i right)
+    // 2. the Riemann states of each pair on its axis (j left, i right); the host's state in
+    // locals, which the stores to the batch would otherwise make the compiler load per pair
+    const double rho_i = rho[i], p_i = p[i], c_i = c[i], h_i = h[i];
+    double grad_rho_i[3] = {0.0, 0.0, 0.0}, grad_p_i[3] = {0.0, 0.0, 0.0};
+    double grad_v_i[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    if (SECOND_ORDER || cubic) std::copy(grad_rho[i], grad_rho[i] + DIM, grad_rho_i);
+    if (SECOND_ORDER) {
+      std::copy(grad_p[i], grad_p[i] + DIM, grad_p_i);
+      std::copy(grad_v[i], grad_v[i] + 9, grad_v_i);
+    }
     for (int k = 0; k < n; k++) {
       const int j = batch.index[k];
       const double *vj = v[j];
@@ -262,11 +257,11 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
         vR += vi[b] * e[b];
         vL += vj[b] * e[b];
       }
-      FluidState left{rho[j], vL, p[j]}, right{rho[i], vR, p[i]};
+      FluidState left{rho[j], vL, p[j]}, right{rho_i, vR, p_i};
       double slope_rho_i = 0.0, slope_rho_j = 0.0;
       if (SECOND_ORDER || cubic)
         for (int b = 0; b < DIM; b++) {
-          slope_rho_i += grad_rho[i][b] * e[b];
+          slope_rho_i += grad_rho_i[b] * e[b];
           slope_rho_j += grad_rho[j][b] * e[b];
         }
 
@@ -274,32 +269,32 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
         // slopes along the axis; monotonicity and shock detection of Inutsuka (2002)
         double slope_p_i = 0.0, slope_p_j = 0.0, slope_v_i = 0.0, slope_v_j = 0.0;
         for (int a = 0; a < DIM; a++) {
-          slope_p_i += grad_p[i][a] * e[a];
+          slope_p_i += grad_p_i[a] * e[a];
           slope_p_j += grad_p[j][a] * e[a];
           for (int b = 0; b < DIM; b++) {
-            slope_v_i += e[a] * grad_v[i][3 * a + b] * e[b];
+            slope_v_i += e[a] * grad_v_i[3 * a + b] * e[b];
             slope_v_j += e[a] * grad_v[j][3 * a + b] * e[b];
           }
         }
         if (LIMITER != SlopeLimiter::Inutsuka) {
           // each slope limited against the pair difference
-          slope_rho_i = SPHGodunov::limited_slope<LIMITER>(slope_rho_i, rho[i] - rho[j], r);
-          slope_rho_j = SPHGodunov::limited_slope<LIMITER>(slope_rho_j, rho[i] - rho[j], r);
-          slope_p_i = SPHGodunov::limited_slope<LIMITER>(slope_p_i, p[i] - p[j], r);
-          slope_p_j = SPHGodunov::limited_slope<LIMITER>(slope_p_j, p[i] - p[j], r);
+          slope_rho_i = SPHGodunov::limited_slope<LIMITER>(slope_rho_i, rho_i - rho[j], r);
+          slope_rho_j = SPHGodunov::limited_slope<LIMITER>(slope_rho_j, rho_i - rho[j], r);
+          slope_p_i = SPHGodunov::limited_slope<LIMITER>(slope_p_i, p_i - p[j], r);
+          slope_p_j = SPHGodunov::limited_slope<LIMITER>(slope_p_j, p_i - p[j], r);
           slope_v_i = SPHGodunov::limited_slope<LIMITER>(slope_v_i, vR - vL, r);
           slope_v_j = SPHGodunov::limited_slope<LIMITER>(slope_v_j, vR - vL, r);
         } else {
-          SPHGodunov::inutsuka_velocity_slopes(slope_v_i, slope_v_j, r, c[i] + c[j]);
+          SPHGodunov::inutsuka_velocity_slopes(slope_v_i, slope_v_j, r, c_i + c[j]);
         }
-        if (!shock_switch || std::min(c[i], c[j]) >= 3.0 * (vL - vR)) {
+        if (!shock_switch || std::min(c_i, c[j]) >= 3.0 * (vL - vR)) {
           // time-centred states at the interface s* = 0
           const double to_left = 0.5 * r - c[j] * half_dt;
-          const double to_right = 0.5 * r - c[i] * half_dt;
+          const double to_right = 0.5 * r - c_i * half_dt;
           const FluidState L2{rho[j] + slope_rho_j * to_left, vL + slope_v_j * to_left,
                               p[j] + slope_p_j * to_left};
-          const FluidState R2{rho[i] - slope_rho_i * to_right, vR - slope_v_i * to_right,
-                              p[i] - slope_p_i * to_right};
+          const FluidState R2{rho_i - slope_rho_i * to_right, vR - slope_v_i * to_right,
+                              p_i - slope_p_i * to_right};
           if (L2.rho > 0.0 && L2.p > 0.0 && R2.rho > 0.0 && R2.p > 0.0) {
             left = L2;
             right = R2;
@@ -313,8 +308,8 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
 
       // signal speed of the pair for the CFL limit
       const double approach = std::min(0.0, vR - vL);
-      const double speed = c[i] + c[j] - approach;
-      const double h_min = std::min(h[i], h[j]);
+      const double speed = c_i + c[j] - approach;
+      const double h_min = std::min(h_i, h[j]);
       if (h_min * signal_v < signal_h * speed) {
         signal_h = h_min;
         signal_v = speed;
@@ -367,11 +362,13 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
     // 4. the forces and the work of eqs. (6)-(7)
     double force_i[3] = {0.0, 0.0, 0.0};
     double energy_rate_i = 0.0;
+    const double vol_i = vol[i];
     for (int k = 0; k < n; k++) {
       const int j = batch.index[k];
       const double *del = batch.del + DIM * k;
-      const auto v2 = SPHGodunov::pair_volumes(volume_, vol[i], vol[j], batch.r[k],
-                                               batch.inv_r[k], h[i], h[j], batch.slope_rho_i[k],
+      const double inv_r = batch.inv_r[k];
+      const auto v2 = SPHGodunov::pair_volumes(volume_, vol_i, vol[j], batch.r[k],
+                                               inv_r * inv_r, h_i, h[j], batch.slope_rho_i[k],
                                                batch.slope_rho_j[k]);
       const double bracket = v2.at_hi * batch.fi[k] + v2.at_hj * batch.fj[k];
       const double pstar = batch.pstar[k];

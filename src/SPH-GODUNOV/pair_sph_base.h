@@ -144,6 +144,36 @@ class PairSPHBase : public Pair, public FixSPHGodunov::Client {
     return {n, work_index_.data(), work_fi_.data(), work_fj_.data()};
   }
 
+  /// The pairs of `supported` whose kernel factors are not both zero and that keep(j, r^2)
+  /// accepts, in order: j, F_i, F_j, x_i - x_j (DIM per pair) and r^2 into the arrays given;
+  /// returns their number. A pair loop that works in passes calls this first, so that what it
+  /// computes from r (square roots, divisions) runs as a loop of its own, where their long
+  /// latencies overlap instead of holding up each pair's other work.
+  template <int DIM, class Keep>
+  int gather_separations(const SupportedPairs &supported, const double *xi, int *index,
+                         double *fi, double *fj, double *del, double *rsq, Keep keep) const
+  {
+    double **x = atom->x;
+    int n = 0;
+    for (int k = 0; k < supported.n; ++k) {
+      if (supported.fi[k] == 0.0 && supported.fj[k] == 0.0) continue;
+      const int j = supported.index[k];
+      const double *xj = x[j];
+      double r2 = 0.0;
+      for (int b = 0; b < DIM; ++b) {
+        const double d = xi[b] - xj[b];
+        del[DIM * n + b] = d;
+        r2 += d * d;
+      }
+      if (!keep(j, r2)) continue;
+      index[n] = j;
+      fi[n] = supported.fi[k];
+      fj[n] = supported.fj[k];
+      rsq[n++] = r2;
+    }
+    return n;
+  }
+
   void allocate();
   /// false when pair_coeff takes no value (the parameter then is default_parameter())
   virtual bool parameter_expected() const { return true; }

@@ -178,19 +178,26 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
     double energy_rate_i = 0.0;
 
     const SupportedPairs supported = supported_pairs<Kernel>(ii, i, s, h);
-    for (int k = 0; k < supported.n; k++) {
-      const double fi = supported.fi[k], fj = supported.fj[k];
-      if (fi == 0.0 && fj == 0.0) continue;
-      const int j = supported.index[k];
-      double del[3] = {0.0, 0.0, 0.0}, rsq = 0.0;
-      for (int b = 0; b < DIM; b++) {
-        del[b] = xi[b] - x[j][b];
-        rsq += del[b] * del[b];
-      }
+    // the pairs and their separations first, and 1/r^2 for V^2_ij in a loop of its own, where
+    // the divisions overlap
+    if (static_cast<int>(pair_index_.size()) < supported.n) {
+      pair_index_.resize(supported.n);
+      pair_values_.resize(static_cast<std::size_t>(PAIR_COLUMNS) * supported.n);
+    }
+    const std::size_t stride = pair_index_.size();
+    double *pair_del = pair_values_.data(), *pair_fi = pair_del + 3 * stride,
+           *pair_fj = pair_fi + stride, *pair_inv_rsq = pair_fj + stride;
+    const int n = gather_separations<DIM>(supported, xi, pair_index_.data(), pair_fi, pair_fj,
+                                          pair_del, pair_inv_rsq,
+                                          [](int, double) { return true; });
+    for (int k = 0; k < n; k++) pair_inv_rsq[k] = SPHGodunov::inverse_square_separation(pair_inv_rsq[k]);
 
-      const double r = std::sqrt(rsq);
-      const auto v2 = SPHGodunov::pair_volumes(volume_, vol[i], vol[j], r,
-                                               SPHGodunov::inverse_separation(r), h[i], h[j]);
+    for (int k = 0; k < n; k++) {
+      const int j = pair_index_[k];
+      const double fi = pair_fi[k], fj = pair_fj[k];
+      const double *del = pair_del + DIM * k;
+      const auto v2 = SPHGodunov::point_or_linear_volumes(volume_, vol[i], vol[j],
+                                                          pair_inv_rsq[k], h[i], h[j]);
       const auto eta = pair_viscosity(i, j);
       const double ci = eta.at_i * v2.at_hi * fi;
       const double cj = eta.at_j * v2.at_hj * fj;

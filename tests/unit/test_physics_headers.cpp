@@ -539,25 +539,26 @@ int main()
   }
 
   // V^2_ij: equal volumes give V^2; the linear profile adds (slope h/2)^2; point is 1/rho^2
-  // (the forms take the specific volumes 1/rho and the inverse separation)
-  check_below("volume equal", volume_squared_linear(0.5, 0.5, 1.0 / 0.1, 0.2) - 0.25, 1e-16);
+  // (the forms take the specific volumes 1/rho and the inverse squared separation)
+  check_below("volume equal", volume_squared_linear(0.5, 0.5, 1.0 / 0.01, 0.2) - 0.25, 1e-16);
   const double c = (1.0 - 0.5) / 0.1, d = 0.75;
   check_below("volume linear",
-              volume_squared_linear(1.0, 0.5, 1.0 / 0.1, 0.2) - (d * d + c * c * 0.01), 1e-15);
-  check(inverse_separation(0.0) == 0.0 && inverse_separation(0.25) == 4.0,
-        "inverse separation, 0 for coincident particles", inverse_separation(0.0), 0.0);
+              volume_squared_linear(1.0, 0.5, 1.0 / 0.01, 0.2) - (d * d + c * c * 0.01), 1e-15);
+  check(inverse_square_separation(0.0) == 0.0 && inverse_square_separation(0.25) == 4.0,
+        "inverse squared separation, 0 for coincident particles", inverse_square_separation(0.0),
+        0.0);
   check_below("volume zero separation",
-              volume_squared_linear(1.0, 0.5, inverse_separation(0.0), 0.2) - d * d, 1e-15);
+              volume_squared_linear(1.0, 0.5, inverse_square_separation(0.0), 0.2) - d * d, 1e-15);
   const PairVolumes point =
-      pair_volumes(VolumeInterpolation::Point, 0.5, 0.25, 0.1, 1.0 / 0.1, 0.2, 0.3);
+      point_or_linear_volumes(VolumeInterpolation::Point, 0.5, 0.25, 1.0 / 0.01, 0.2, 0.3);
   check_below("volume point i", point.at_hi - 0.25, 1e-16);
   check_below("volume point j", point.at_hj - 0.0625, 1e-16);
   const PairVolumes lin =
-      pair_volumes(VolumeInterpolation::Linear, 0.5, 0.25, 0.1, 1.0 / 0.1, 0.2, 0.3);
+      pair_volumes(VolumeInterpolation::Linear, 0.5, 0.25, 0.1, 1.0 / 0.01, 0.2, 0.3, 9.0, 9.0);
   check_below("volume linear symmetric in i,j but for h",
-              lin.at_hi - volume_squared_linear(0.5, 0.25, 1.0 / 0.1, 0.2), 1e-16);
+              lin.at_hi - volume_squared_linear(0.5, 0.25, 1.0 / 0.01, 0.2), 1e-16);
   check_below("volume linear at h_j",
-              lin.at_hj - volume_squared_linear(0.5, 0.25, 1.0 / 0.1, 0.3), 1e-16);
+              lin.at_hj - volume_squared_linear(0.5, 0.25, 1.0 / 0.01, 0.3), 1e-16);
 
   // cubic: recovers V(s) = D + C s + B s^2 + A s^3 from its end values and slopes, and the
   // Gaussian moments; a linear V gives the linear form; opposite end slopes fall back to it;
@@ -574,8 +575,8 @@ int main()
     const double secant = (0.5 - 0.25) / 0.1;
     check_below("cubic of a linear V",
                 volume_squared_cubic(0.5, 0.25, secant, secant, 0.1, 0.2) -
-                    volume_squared_linear(0.5, 0.25, 1.0 / 0.1, 0.2), 1e-15);
-    check(volume_squared_cubic(0.5, 0.25, -1.0, 2.0, 0.1, 0.2) == volume_squared_linear(0.5, 0.25, 1.0 / 0.1, 0.2),
+                    volume_squared_linear(0.5, 0.25, 1.0 / (0.1 * 0.1), 0.2), 1e-15);
+    check(volume_squared_cubic(0.5, 0.25, -1.0, 2.0, 0.1, 0.2) == volume_squared_linear(0.5, 0.25, 1.0 / (0.1 * 0.1), 0.2),
           "cubic opposite slopes -> linear", 0.0, 0.0);
     check(volume_squared_cubic(0.5, 0.25, -1e-18, 2.0, 0.1, 0.2) == volume_squared_cubic(0.5, 0.25, 0.0, 2.0, 0.1, 0.2),
           "cubic round-off slope", 0.0, 0.0);
