@@ -109,19 +109,24 @@ target_link_libraries(sphgodunovplugin PRIVATE sphgodunov_host Eigen3::Eigen)
 target_compile_definitions(sphgodunovplugin PRIVATE EIGEN_MPL2_ONLY)
 set_target_properties(sphgodunovplugin PROPERTIES PREFIX "" SUFFIX ".so"
                       CXX_VISIBILITY_PRESET hidden)
+# -fno-math-errno: a square root is one instruction, without the branch that sets errno, so
+# that the pair loops' loops of roots and divisions vectorise; nothing reads errno
 target_compile_options(sphgodunovplugin PRIVATE -Wall -Wextra -fno-math-errno)
 # only the batch exp of the Gaussian kernel may use a vector exp; nothing is linked with
 # -ffast-math, so the floating-point mode of the process stays untouched
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(src/SPH-GODUNOV/sph_exp_batch.cpp PROPERTIES
                               COMPILE_OPTIONS "-ffast-math;-fopenmp-simd")
+  # the Riemann batch vectorises only where sqrt need not set errno (so in the unit tests too)
+  set_source_files_properties(src/SPH-GODUNOV/sph_riemann_batch.cpp PROPERTIES
+                              COMPILE_OPTIONS "-fno-math-errno")
 endif()
 
 # ---- unit tests of the physics headers (no LAMMPS needed) ------------------------
 option(SPHGODUNOV_UNIT_TESTS "build the unit tests of the physics headers" OFF)
 if(SPHGODUNOV_UNIT_TESTS)
   add_executable(test_physics_headers tests/unit/test_physics_headers.cpp
-                 src/SPH-GODUNOV/sph_exp_batch.cpp)
+                 src/SPH-GODUNOV/sph_exp_batch.cpp src/SPH-GODUNOV/sph_riemann_batch.cpp)
   target_include_directories(test_physics_headers PRIVATE src/SPH-GODUNOV)
   target_link_libraries(test_physics_headers PRIVATE Eigen3::Eigen)
   enable_testing()

@@ -37,7 +37,8 @@ def test_plain_cmake_build_loads_into_the_wheel(tmp_path):
     build = tmp_path / "build"
     cmake("-S", REPO, "-B", str(build), "-DSPHGODUNOV_UNIT_TESTS=ON")
     cmake("--build", str(build), "-j", "2")
-    # the unit tests link the batch exp of the kernels (sph_exp_batch.cpp) as the plugin does
+    # the unit tests link the batch exp of the kernels (sph_exp_batch.cpp) and the Riemann batch
+    # (sph_riemann_batch.cpp) as the plugin does
     units = subprocess.run([str(build / "test_physics_headers")], capture_output=True, text=True,
                            timeout=600)
     assert units.returncode == 0 and " 0 failed" in units.stdout, units.stdout[-3000:]

@@ -5,6 +5,7 @@
 
 #include "sph_kernel.h"
 #include "sph_riemann.h"
+#include "sph_riemann_batch.h"
 
 #include "atom.h"
 #include "comm.h"

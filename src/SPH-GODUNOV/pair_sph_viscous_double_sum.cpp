@@ -17,6 +17,7 @@
 #include "neighbor.h"
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 
 using namespace LAMMPS_NS;
@@ -171,8 +172,12 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
   const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
-    const double *sigma_i = sigma_[i];
     const double *xi = x[i];
+    // the host's sigma and v in locals: the stores to f and de/dt would otherwise make the
+    // compiler load them again for every pair
+    double sigma_i[STRESS_COMPONENTS], v_i[3];
+    std::copy(sigma_[i], sigma_[i] + STRESS_COMPONENTS, sigma_i);
+    std::copy(v[i], v[i] + 3, v_i);
     const double mi = particle_mass(i);
     double force_i[3] = {0.0, 0.0, 0.0};
     double energy_rate_i = 0.0;
@@ -216,8 +221,8 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
         }
         bracket[a] = ci * si + cj * sj;
         if constexpr (BLEND)
-          bracket[a] = double_sum_share * bracket[a] + single_sum * (v[i][a] - v[j][a]);
-        vstar_dot += 0.5 * (v[i][a] + v[j][a]) * bracket[a];
+          bracket[a] = double_sum_share * bracket[a] + single_sum * (v_i[a] - v[j][a]);
+        vstar_dot += 0.5 * (v_i[a] + v[j][a]) * bracket[a];
       }
       const double mimj = mi * mj;
       for (int a = 0; a < DIM; a++) force_i[a] += mimj * bracket[a];

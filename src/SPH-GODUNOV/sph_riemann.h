@@ -165,41 +165,6 @@ inline RiemannResult riemann_exact(const FluidState &L, const FluidState &R, dou
   return detail::riemann_exact_iterated(L, R, gamma, tolerance, max_iterations, CL, CR, p);
 }
 
-/// The states of n pairs in arrays (left: the neighbour j, right: the host i) with each
-/// pair's gamma, for the batch below.
-struct RiemannPairBatch {
-  const double *rho_left, *u_left, *p_left, *rho_right, *u_right, *p_right, *gamma;
-};
-
-/// riemann_exact's weak-jump branch for n pairs at once: weak[k] = 1.0 where the jump is weak,
-/// and p[k], u[k] are then riemann_exact's answer to the last bit; the other pairs need
-/// riemann_exact itself. One loop without branches, so that the compiler vectorises it and
-/// the pairs' square roots and divisions overlap (a pair loop that solves as it goes waits
-/// for each pair's chain of them).
-inline void acoustic_star_states(const RiemannPairBatch &batch, int n, double tolerance,
-                                 double *__restrict p, double *__restrict u,
-                                 double *__restrict weak)
-{
-  // restrict: the compiler gives up on the run-time checks that 7 inputs and 3 outputs
-  // do not overlap
-  const double *__restrict rho_left = batch.rho_left, *__restrict u_left = batch.u_left,
-                           *__restrict p_left = batch.p_left;
-  const double *__restrict rho_right = batch.rho_right, *__restrict u_right = batch.u_right,
-                           *__restrict p_right = batch.p_right, *__restrict gamma = batch.gamma;
-  for (int k = 0; k < n; ++k) {
-    // the star state in locals and a double flag: writing through references into p and u,
-    // or a flag of another width, keeps the compiler from vectorising the loop for SSE2
-    double CL, CR, pk, uk;
-    weak[k] = detail::acoustic_star_state({rho_left[k], u_left[k], p_left[k]},
-                                          {rho_right[k], u_right[k], p_right[k]}, gamma[k],
-                                          tolerance, CL, CR, pk, uk)
-        ? 1.0
-        : 0.0;
-    p[k] = pk;
-    u[k] = uk;
-  }
-}
-
 /// HLLC (Toro, Spruce & Speares 1994; Toro 2009, Sec. 10.6) without iteration. The waves'
 /// speeds come from an estimate of p* (as Toro 2009, Sec. 10.5.2): for a weak jump (pressures
 /// within a factor 2, |u_R - u_L| below (c_L + c_R)/4) the acoustic solution, else, from the

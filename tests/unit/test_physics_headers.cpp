@@ -7,6 +7,7 @@
 #include "sph_kernel.h"
 #include "sph_point_mass.h"
 #include "sph_riemann.h"
+#include "sph_riemann_batch.h"
 #include "sph_rkl2.h"
 #include "sph_slope_limiter.h"
 #include "sph_viscous_stress.h"
