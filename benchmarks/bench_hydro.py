@@ -6,7 +6,8 @@ and LAMMPS's own SPH package (pair sph/idealgas and the viscous
 sph/taitwater/morris, atom_style sph) on the same periodic particle set, at about
 1e4 and 4e4 particles, on 1 and 2 MPI ranks, all in one run. Like for like: every style's pairs
 are counted in a half list (each pair once: the hub's vector [7] for ours, LAMMPS's half list
-for the SPH package), each cell is the median of --repeat runs, and LAMMPS's styles run both
+for the SPH package), each cell is the median of --repeat runs (in rounds that run every cell
+once, so that the machine's drift shifts all cells alike), and LAMMPS's styles run both
 with our neighbour radius (3 sqrt2 dx) and with the kernel of its own examples (h = 3 dx).
 Columns: pairs per particle, us per particle per step, ns per pair (the first rank count).
 
@@ -112,11 +113,16 @@ def main():
         fields["atom_style"] = "sph"
         texts += [(name, LAMMPS_SPH.format(pair=pair.format(h=fields["rc"] if width is None else width * dx),
                                            **fields)) for name, pair, width in LAMMPS_CASES]
-        for name, text in texts:
-            cells = []
-            for ranks in args.ranks:
-                runs = [run(text, ranks) for _ in range(args.repeat)]
-                cells.append((statistics.median(r[0] for r in runs), runs[0][1], runs[0][2]))
+        # the cells interleaved: each round runs every style once, so that the machine's drift
+        # over the minutes of a size shifts every cell alike instead of the last ones
+        runs = {(name, ranks): [] for name, _ in texts for ranks in args.ranks}
+        for _ in range(args.repeat):
+            for name, text in texts:
+                for ranks in args.ranks:
+                    runs[name, ranks].append(run(text, ranks))
+        for name, _ in texts:
+            cells = [(statistics.median(r[0] for r in runs[name, ranks]), runs[name, ranks][0][1],
+                      runs[name, ranks][0][2]) for ranks in args.ranks]
             cost, atoms, pairs = cells[0]
             print(f"{name:40} {atoms:9d} {pairs:6.1f} " +
                   " ".join(f"{c[0]:17.3f}" for c in cells) + f" {1e3 * cost / pairs:8.1f}",

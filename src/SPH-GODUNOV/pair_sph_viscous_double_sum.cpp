@@ -195,7 +195,8 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
     const int n = gather_separations<DIM>(supported, xi, pair_index_.data(), pair_fi, pair_fj,
                                           pair_del, pair_inv_rsq,
                                           [](int, double) { return true; });
-    for (int k = 0; k < n; k++) pair_inv_rsq[k] = SPHGodunov::inverse_square_separation(pair_inv_rsq[k]);
+    for (int k = 0; k < n; k++)    // pair_inv_rsq held r^2
+      pair_inv_rsq[k] = SPHGodunov::inverse_square_separation(pair_inv_rsq[k]);
 
     for (int k = 0; k < n; k++) {
       const int j = pair_index_[k];
