@@ -390,31 +390,22 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
 }
 
 /* ----------------------------------------------------------------------
-   the arrays of one atom's pairs, for at least n pairs; they grow with the
-   largest neighbourhood seen and are not freed between steps
+   the arrays of one atom's pairs as named columns of PairSPHBase::pair_arrays:
+   x_i - x_j (3 columns), then the 17 scalar columns
 ------------------------------------------------------------------------- */
 
 PairGodunovSPH::PairBatch PairGodunovSPH::pair_batch(int n)
 {
-  if (n > batch_capacity_) {
-    batch_capacity_ = n;
-    batch_index_.resize(n);
-    batch_values_.resize(static_cast<std::size_t>(BATCH_COLUMNS) * n);
-  }
-  double *column = batch_values_.data();
-  auto next = [&](int width) {
-    double *start = column;
-    column += static_cast<std::size_t>(width) * batch_capacity_;
-    return start;
-  };
   PairBatch batch;
-  batch.index = batch_index_.data();
-  batch.del = next(3);
-  for (double **scalar : {&batch.r, &batch.inv_r, &batch.fi, &batch.fj, &batch.slope_rho_i,
-                          &batch.slope_rho_j, &batch.rho_left, &batch.u_left, &batch.p_left,
-                          &batch.rho_right, &batch.u_right, &batch.p_right, &batch.gamma,
-                          &batch.u_mean, &batch.pstar, &batch.ustar, &batch.weak})
-    *scalar = next(1);
+  double **const scalars[] = {&batch.r, &batch.inv_r, &batch.fi, &batch.fj, &batch.slope_rho_i,
+                              &batch.slope_rho_j, &batch.rho_left, &batch.u_left, &batch.p_left,
+                              &batch.rho_right, &batch.u_right, &batch.p_right, &batch.gamma,
+                              &batch.u_mean, &batch.pstar, &batch.ustar, &batch.weak};
+  constexpr int nscalars = sizeof(scalars) / sizeof(scalars[0]);
+  const PairArrays arrays = pair_arrays(n, 3 + nscalars);
+  batch.index = arrays.index;
+  batch.del = arrays.column(0);
+  for (int c = 0; c < nscalars; ++c) *scalars[c] = arrays.column(3 + c);
   return batch;
 }
 

@@ -19,8 +19,6 @@ PairStyle(godunov/sph,PairGodunovSPH);
 #include "sph_slope_limiter.h"
 #include "sph_volume.h"
 
-#include <vector>
-
 namespace LAMMPS_NS {
 
 class PairGodunovSPH : public PairSPHHydroBase {
@@ -58,11 +56,7 @@ class PairGodunovSPH : public PairSPHHydroBase {
     double *pstar, *ustar;
     double *weak;    // 1: the exact solver's weak jump, pstar and ustar set by the batch
   };
-  static constexpr int BATCH_COLUMNS = 20;    // del (3) and the 17 scalar columns
-  int batch_capacity_ = 0;
-  std::vector<int> batch_index_;
-  std::vector<double> batch_values_;
-  PairBatch pair_batch(int n);    // the arrays for at least n pairs
+  PairBatch pair_batch(int n);    // the arrays for at least n pairs (PairSPHBase::pair_arrays)
 
   void reset_settings();    // the defaults of every keyword
 

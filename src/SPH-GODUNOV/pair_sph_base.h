@@ -174,6 +174,23 @@ class PairSPHBase : public Pair, public FixSPHGodunov::Client {
     return n;
   }
 
+  /// The per-atom arrays of a pair loop that works in passes: j, and `columns` columns of
+  /// doubles, column c at values + c * stride, each at least n long. They grow with the
+  /// largest neighbourhood seen and are kept, so a step allocates nothing.
+  struct PairArrays {
+    int *index;
+    double *values;
+    std::size_t stride;
+    double *column(int c) const { return values + c * stride; }
+  };
+  PairArrays pair_arrays(int n, int columns)
+  {
+    if (pair_index_.size() < static_cast<std::size_t>(n)) pair_index_.resize(n);
+    const std::size_t stride = pair_index_.size();
+    if (pair_values_.size() < columns * stride) pair_values_.resize(columns * stride);
+    return {pair_index_.data(), pair_values_.data(), stride};
+  }
+
   void allocate();
   /// false when pair_coeff takes no value (the parameter then is default_parameter())
   virtual bool parameter_expected() const { return true; }
@@ -184,6 +201,8 @@ class PairSPHBase : public Pair, public FixSPHGodunov::Client {
   virtual const char *material_column() const = 0;
 
  private:
+  std::vector<int> pair_index_;        // pair_arrays()
+  std::vector<double> pair_values_;
   void coeff_from_file(char **arg);
 };
 

@@ -185,21 +185,18 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
     const SupportedPairs supported = supported_pairs<Kernel>(ii, i, s, h);
     // the pairs and their separations first, and 1/r^2 for V^2_ij in a loop of its own, where
     // the divisions overlap
-    if (static_cast<int>(pair_index_.size()) < supported.n) {
-      pair_index_.resize(supported.n);
-      pair_values_.resize(static_cast<std::size_t>(PAIR_COLUMNS) * supported.n);
-    }
-    const std::size_t stride = pair_index_.size();
-    double *pair_del = pair_values_.data(), *pair_fi = pair_del + 3 * stride,
-           *pair_fj = pair_fi + stride, *pair_inv_rsq = pair_fj + stride;
-    const int n = gather_separations<DIM>(supported, xi, pair_index_.data(), pair_fi, pair_fj,
-                                          pair_del, pair_inv_rsq,
-                                          [](int, double) { return true; });
+    // (columns: x_i - x_j in 0-2, F_i, F_j, 1/r^2)
+    const PairArrays arrays = pair_arrays(supported.n, 6);
+    const int *pair_index = arrays.index;
+    double *pair_del = arrays.column(0), *pair_fi = arrays.column(3), *pair_fj = arrays.column(4),
+           *pair_inv_rsq = arrays.column(5);
+    const int n = gather_separations<DIM>(supported, xi, arrays.index, pair_fi, pair_fj, pair_del,
+                                          pair_inv_rsq, [](int, double) { return true; });
     for (int k = 0; k < n; k++)    // pair_inv_rsq held r^2
       pair_inv_rsq[k] = SPHGodunov::inverse_square_separation(pair_inv_rsq[k]);
 
     for (int k = 0; k < n; k++) {
-      const int j = pair_index_[k];
+      const int j = pair_index[k];
       const double fi = pair_fi[k], fj = pair_fj[k];
       const double *del = pair_del + DIM * k;
       const auto v2 = SPHGodunov::point_or_linear_volumes(volume_, vol[i], vol[j],

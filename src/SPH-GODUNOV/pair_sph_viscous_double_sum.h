@@ -17,8 +17,6 @@ PairStyle(sph/viscous/double-sum,PairSPHViscousDoubleSum);
 #include "pair_sph_viscous_base.h"
 #include "sph_volume.h"
 
-#include <vector>
-
 namespace LAMMPS_NS {
 
 class PairSPHViscousDoubleSum : public PairSPHViscousBase {
@@ -39,11 +37,6 @@ class PairSPHViscousDoubleSum : public PairSPHViscousBase {
   double zigzag_;        // the share of the single-sum operator (docs/theory.md section 3)
   double **sigma_;       // shear stress eq. (10), [i][3a+b], owned and ghost atoms
   int nmax_;
-  /// the pairs of one atom i between the passes of its pair loop: j, and x_i - x_j (3
-  /// columns), F_i, F_j, 1/r^2, each column as long as pair_index_
-  static constexpr int PAIR_COLUMNS = 6;
-  std::vector<int> pair_index_;
-  std::vector<double> pair_values_;
 
   void grow_arrays();
   /// BLEND: zigzag > 0, the pair term blended with the single sum's
