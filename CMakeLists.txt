@@ -117,9 +117,11 @@ target_compile_options(sphgodunovplugin PRIVATE -Wall -Wextra -fno-math-errno)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(src/SPH-GODUNOV/sph_exp_batch.cpp PROPERTIES
                               COMPILE_OPTIONS "-ffast-math;-fopenmp-simd")
-  # the Riemann batch vectorises only where sqrt need not set errno (so in the unit tests too)
+  # the Riemann batches vectorise only where sqrt need not set errno and a square root may be
+  # taken where a select then discards it (no floating-point traps: the values are the same),
+  # so in the unit tests too
   set_source_files_properties(src/SPH-GODUNOV/sph_riemann_batch.cpp PROPERTIES
-                              COMPILE_OPTIONS "-fno-math-errno")
+                              COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 endif()
 
 # ---- unit tests of the physics headers (no LAMMPS needed) ------------------------

@@ -24,9 +24,11 @@ def test_physics_headers(tmp_path):
     subprocess.run(["g++", "-std=c++17", "-O2", "-ffast-math", "-fopenmp-simd", "-c"] + include +
                    [os.path.join(REPO, "src", "SPH-GODUNOV", "sph_exp_batch.cpp"), "-o", str(batch)],
                    check=True)
-    # and the Riemann batch as the plugin builds it (-fno-math-errno, which lets it vectorise)
+    # and the Riemann batches as the plugin builds them (-fno-math-errno -fno-trapping-math,
+    # which let them vectorise)
     riemann_batch = tmp_path / "sph_riemann_batch.o"
-    subprocess.run(["g++", "-std=c++17", "-O2", "-fno-math-errno", "-c"] + include +
+    subprocess.run(["g++", "-std=c++17", "-O2", "-fno-math-errno", "-fno-trapping-math", "-c"] +
+                   include +
                    [os.path.join(REPO, "src", "SPH-GODUNOV", "sph_riemann_batch.cpp"), "-o",
                     str(riemann_batch)], check=True)
     compile_cmd = ["g++", "-std=c++17", "-O2", "-Wall", "-Wextra", "-Werror"] + include + [

@@ -329,15 +329,17 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
       batch.u_mean[k] = 0.5 * (vL + vR);
     }
 
-    // 3. the star states: the exact solver's weak jumps all at once, the others pair by pair
+    // 3. the star states: the solver's weak jumps all at once, the others pair by pair
     const SPHGodunov::RiemannPairBatch states{batch.rho_left, batch.u_left,  batch.p_left,
                                               batch.rho_right, batch.u_right, batch.p_right,
                                               batch.gamma};
     if (exact_solver)
       SPHGodunov::acoustic_star_states(states, n, tolerance_, batch.pstar, batch.ustar,
                                        batch.weak);
+    else
+      SPHGodunov::hllc_weak_star_states(states, n, batch.pstar, batch.ustar, batch.weak);
     for (int k = 0; k < n; k++) {
-      if (exact_solver && batch.weak[k] != 0.0) continue;
+      if (batch.weak[k] != 0.0) continue;
       FluidState left{batch.rho_left[k], batch.u_left[k], batch.p_left[k]};
       FluidState right{batch.rho_right[k], batch.u_right[k], batch.p_right[k]};
       const double pmax = std::max(left.p, right.p);

@@ -165,15 +165,64 @@ inline RiemannResult riemann_exact(const FluidState &L, const FluidState &R, dou
   return detail::riemann_exact_iterated(L, R, gamma, tolerance, max_iterations, CL, CR, p);
 }
 
+namespace detail {
+
+  /// HLLC's weak jump: pressures within a factor 2, |u_R - u_L| below (c_L + c_R)/4
+  inline bool hllc_weak_jump(const FluidState &L, const FluidState &R, double cL, double cR)
+  {
+    return (std::max(L.p, R.p) < 2.0 * std::min(L.p, R.p)) &
+        (std::fabs(R.u - L.u) < 0.25 * (cL + cR));
+  }
+
+  /// the acoustic p* with each side's impedance rho c (the exact solver's first guess), which
+  /// suffices for the waves' speeds of a weak jump, without pow or log; PVRS, with the mean
+  /// rho c of the two sides, fails across a large density jump
+  inline double hllc_acoustic_estimate(const FluidState &L, const FluidState &R, double cL,
+                                       double cR)
+  {
+    const double CL = L.rho * cL, CR = R.rho * cR;
+    return std::max((CR * L.p + CL * R.p - CL * CR * (R.u - L.u)) / (CL + CR), 0.0);
+  }
+
+  /// the star state between HLLC's two waves for the estimate of p*: a shock moves at its
+  /// Rankine-Hugoniot speed at that p*, a rarefaction's head at the sound speed; p* is the
+  /// mean of the two sides' (Toro 2009 eq. 10.75). Without branches, so that a loop of it
+  /// vectorises: the shock factor's square 1 + k (p*/p - 1) is at most 1 exactly where
+  /// p* <= p (k <= 1), so sqrt(max(1 + k (p*/p - 1), 1)) is 1 for a rarefaction.
+  inline void hllc_star_state(const FluidState &L, const FluidState &R, double gamma, double cL,
+                              double cR, double estimate, double &p, double &u)
+  {
+    const double k = 0.5 * (gamma + 1.0) / gamma;
+    const double SL = L.u - cL * std::sqrt(std::max(1.0 + k * (estimate / L.p - 1.0), 1.0));
+    const double SR = R.u + cR * std::sqrt(std::max(1.0 + k * (estimate / R.p - 1.0), 1.0));
+    const double mL = L.rho * (SL - L.u), mR = R.rho * (SR - R.u);    // mass fluxes, mL < 0 < mR
+    const double ustar = (R.p - L.p + mL * L.u - mR * R.u) / (mL - mR);
+    p = 0.5 * (L.p + R.p + mL * (ustar - L.u) + mR * (ustar - R.u));
+    u = ustar;
+  }
+
+  /// riemann_hllc's answer p, u for a weak jump above the pressure floor, and whether the
+  /// pair is one (else riemann_hllc takes it). Such a jump opens no vacuum, which needs
+  /// (gamma - 1) du >= 2 (cL + cR), 8 times a weak du, as long as gamma < 5. Without branches.
+  inline bool hllc_weak_star_state(const FluidState &L, const FluidState &R, double gamma,
+                                   double &p, double &u)
+  {
+    const double cL = sound_speed(L, gamma), cR = sound_speed(R, gamma);
+    hllc_star_state(L, R, gamma, cL, cR, hllc_acoustic_estimate(L, R, cL, cR), p, u);
+    return hllc_weak_jump(L, R, cL, cR) & (p > RIEMANN_PRESSURE_FLOOR * std::max(L.p, R.p)) &
+        (gamma < 5.0);
+  }
+
+}    // namespace detail
+
 /// HLLC (Toro, Spruce & Speares 1994; Toro 2009, Sec. 10.6) without iteration. The waves'
-/// speeds come from an estimate of p* (as Toro 2009, Sec. 10.5.2): for a weak jump (pressures
-/// within a factor 2, |u_R - u_L| below (c_L + c_R)/4) the acoustic solution, else, from the
-/// linearised (PVRS) estimate, the two-rarefaction solution where that lies below both
-/// pressures and the two-shock approximation above; a shock moves at its Rankine-Hugoniot speed
-/// at that p*, a rarefaction's head at the sound speed. p* and u* are the star state between
-/// the two waves (the mean of the two sides' p*, Toro eq. 10.75): exact for an isolated
-/// contact, off the exact star state where a rarefaction is averaged (tests/unit gives the
-/// measured errors). gamma = 1 is the isothermal gas.
+/// speeds come from an estimate of p* (as Toro 2009, Sec. 10.5.2): for a weak jump
+/// (detail::hllc_weak_jump) the acoustic solution, else, from the linearised (PVRS) estimate,
+/// the two-rarefaction solution where that lies below both pressures and the two-shock
+/// approximation above. p* and u* are the star state between the two waves
+/// (detail::hllc_star_state): exact for an isolated contact, off the exact star state where a
+/// rarefaction is averaged (tests/unit gives the measured errors). gamma = 1 is the isothermal
+/// gas.
 inline RiemannResult riemann_hllc(const FluidState &L, const FluidState &R, double gamma)
 {
   const double floor = RIEMANN_PRESSURE_FLOOR * std::max(L.p, R.p);
@@ -182,13 +231,8 @@ inline RiemannResult riemann_hllc(const FluidState &L, const FluidState &R, doub
   const double du = R.u - L.u;
   const double pmin = std::min(L.p, R.p), pmax = std::max(L.p, R.p);
   double estimate = 0.5 * (L.p + R.p) - 0.125 * du * (L.rho + R.rho) * (cL + cR);    // PVRS
-  const bool weak = pmax < 2.0 * pmin && std::fabs(du) < 0.25 * (cL + cR);
-  if (weak) {
-    // the acoustic solution with each side's impedance rho c (the exact solver's first
-    // guess) suffices for the waves' speeds, without pow or log; PVRS, with the mean rho c of
-    // the two sides, fails across a large density jump
-    const double CL = L.rho * cL, CR = R.rho * cR;
-    estimate = std::max((CR * L.p + CL * R.p - CL * CR * du) / (CL + CR), 0.0);
+  if (detail::hllc_weak_jump(L, R, cL, cR)) {
+    estimate = detail::hllc_acoustic_estimate(L, R, cL, cR);
   } else if (estimate < pmin) {    // two rarefactions: their exact solution
     if (gamma == 1.0) {
       estimate = std::exp((-du + cL * std::log(L.p) + cR * std::log(R.p)) / (cL + cR));
@@ -206,14 +250,8 @@ inline RiemannResult riemann_hllc(const FluidState &L, const FluidState &R, doub
     const double gL = g(L), gR = g(R);
     estimate = std::max((gL * L.p + gR * R.p - du) / (gL + gR), 0.0);
   }
-  auto shock_factor = [gamma](double pstar, double p) {
-    return pstar <= p ? 1.0 : std::sqrt(1.0 + 0.5 * (gamma + 1.0) / gamma * (pstar / p - 1.0));
-  };
-  const double SL = L.u - cL * shock_factor(estimate, L.p);
-  const double SR = R.u + cR * shock_factor(estimate, R.p);
-  const double mL = L.rho * (SL - L.u), mR = R.rho * (SR - R.u);    // mass fluxes, mL < 0 < mR
-  const double ustar = (R.p - L.p + mL * L.u - mR * R.u) / (mL - mR);
-  const double pstar = 0.5 * (L.p + R.p + mL * (ustar - L.u) + mR * (ustar - R.u));
+  double pstar, ustar;
+  detail::hllc_star_state(L, R, gamma, cL, cR, estimate, pstar, ustar);
   const bool floored = pstar <= floor;
   return {floored ? floor : pstar, ustar, 0, true, false, floored};
 }

@@ -1,15 +1,19 @@
-// SPH-GODUNOV: the exact Riemann solver's weak jumps for many pairs at once (see
-// sph_riemann_batch.h). On x86-64 the loop is compiled twice, for AVX2 (4 pairs per
+// SPH-GODUNOV: the Riemann solvers' weak jumps for many pairs at once (see
+// sph_riemann_batch.h). On x86-64 each loop is compiled twice, for AVX2 (4 pairs per
 // instruction) and for the baseline (2), and the loader picks the one the processor runs (an
 // ifunc, which needs glibc, hence Linux only). Without FMA and -ffast-math both give
-// riemann_exact's numbers to the last bit.
+// riemann_exact's and riemann_hllc's numbers to the last bit.
 // Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 
 #include "sph_riemann_batch.h"
 
 #if defined(__x86_64__) && defined(__linux__) && defined(__GNUC__) && !defined(__INTEL_COMPILER)
-__attribute__((target_clones("avx2", "default")))
+#define SPH_GODUNOV_BATCH_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define SPH_GODUNOV_BATCH_CLONES
 #endif
+
+SPH_GODUNOV_BATCH_CLONES
 void SPHGodunov::acoustic_star_states(const RiemannPairBatch &batch, int n, double tolerance,
                                       double *__restrict p, double *__restrict u,
                                       double *__restrict weak)
@@ -27,6 +31,27 @@ void SPHGodunov::acoustic_star_states(const RiemannPairBatch &batch, int n, doub
     weak[k] = detail::acoustic_star_state({rho_left[k], u_left[k], p_left[k]},
                                           {rho_right[k], u_right[k], p_right[k]}, gamma[k],
                                           tolerance, CL, CR, pk, uk)
+        ? 1.0
+        : 0.0;
+    p[k] = pk;
+    u[k] = uk;
+  }
+}
+
+SPH_GODUNOV_BATCH_CLONES
+void SPHGodunov::hllc_weak_star_states(const RiemannPairBatch &batch, int n,
+                                       double *__restrict p, double *__restrict u,
+                                       double *__restrict weak)
+{
+  const double *__restrict rho_left = batch.rho_left, *__restrict u_left = batch.u_left,
+                           *__restrict p_left = batch.p_left;
+  const double *__restrict rho_right = batch.rho_right, *__restrict u_right = batch.u_right,
+                           *__restrict p_right = batch.p_right, *__restrict gamma = batch.gamma;
+  for (int k = 0; k < n; ++k) {
+    double pk, uk;    // locals and a double flag, as above
+    weak[k] = detail::hllc_weak_star_state({rho_left[k], u_left[k], p_left[k]},
+                                           {rho_right[k], u_right[k], p_right[k]}, gamma[k],
+                                           pk, uk)
         ? 1.0
         : 0.0;
     p[k] = pk;

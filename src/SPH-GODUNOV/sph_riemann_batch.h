@@ -1,5 +1,5 @@
 /* -*- c++ -*- -------------------------------------------------------------
-   SPH-GODUNOV: the exact Riemann solver's weak jumps for many pairs at once.
+   SPH-GODUNOV: the Riemann solvers' weak jumps for many pairs at once.
    Compiled in its own file, so that on x86-64 it may be built for AVX2 as
    well as for the baseline; dependency free.
    Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
@@ -25,6 +25,12 @@ struct RiemannPairBatch {
 /// for each pair's chain of them).
 void acoustic_star_states(const RiemannPairBatch &batch, int n, double tolerance, double *p,
                           double *u, double *weak);
+
+/// riemann_hllc's weak-jump branch for n pairs at once (detail::hllc_weak_star_state), as
+/// acoustic_star_states is the exact solver's: weak[k] = 1.0 where p[k], u[k] are
+/// riemann_hllc's answer to the last bit.
+void hllc_weak_star_states(const RiemannPairBatch &batch, int n, double *p, double *u,
+                           double *weak);
 
 }    // namespace SPHGodunov
 

@@ -222,29 +222,42 @@ static void hllc_tests()
 // the batch of weak jumps (acoustic_star_states) against riemann_exact pair by pair: the
 // random pairs, whose jumps are strong, and as many weak ones (the right state a relative
 // perturbation of the left one of 1e-2 to 1e-6), at the default tolerance 1e-6
+/// n random pairs of RandomPairs, every second one a weak jump (its right state the left one
+/// perturbed by up to +-size in each variable), as columns for the Riemann batches
+struct BatchPairs {
+  int n;
+  std::vector<double> columns;
+  double *rl, *ul, *pl, *rr, *ur, *pr, *g;
+  explicit BatchPairs(int count) : n(count), columns(7 * count)
+  {
+    rl = columns.data(), ul = rl + n, pl = ul + n, rr = pl + n, ur = rr + n, pr = ur + n,
+    g = pr + n;
+    RandomPairs pairs;
+    for (int k = 0; k < n; ++k) {
+      double gamma, scale;
+      FluidState l, r;
+      pairs.next(k, gamma, l, r, scale);
+      if (k % 2) {
+        const double size = std::pow(10.0, -2.0 - 4.0 * pairs.uniform());
+        r = {l.rho * (1.0 + size * (2 * pairs.uniform() - 1)), l.u + size * scale * (2 * pairs.uniform() - 1),
+             l.p * (1.0 + size * (2 * pairs.uniform() - 1))};
+      }
+      rl[k] = l.rho, ul[k] = l.u, pl[k] = l.p, rr[k] = r.rho, ur[k] = r.u, pr[k] = r.p, g[k] = gamma;
+    }
+  }
+  RiemannPairBatch batch() const { return {rl, ul, pl, rr, ur, pr, g}; }
+};
+
 static void acoustic_batch_tests()
 {
-  const int n = 2 * RandomPairs::count;
-  std::vector<double> columns(7 * n);
-  double *rl = columns.data(), *ul = rl + n, *pl = ul + n, *rr = pl + n, *ur = rr + n,
-         *pr = ur + n, *g = pr + n;
-  RandomPairs pairs;
-  for (int k = 0; k < n; ++k) {
-    double gamma, scale;
-    FluidState l, r;
-    pairs.next(k, gamma, l, r, scale);
-    if (k % 2) {    // weak: the left state perturbed by up to +-size in each variable
-      const double size = std::pow(10.0, -2.0 - 4.0 * pairs.uniform());
-      r = {l.rho * (1.0 + size * (2 * pairs.uniform() - 1)), l.u + size * scale * (2 * pairs.uniform() - 1),
-           l.p * (1.0 + size * (2 * pairs.uniform() - 1))};
-    }
-    rl[k] = l.rho, ul[k] = l.u, pl[k] = l.p, rr[k] = r.rho, ur[k] = r.u, pr[k] = r.p, g[k] = gamma;
-  }
+  const BatchPairs pairs(2 * RandomPairs::count);
+  const int n = pairs.n;
   std::vector<double> p(n), u(n), weak(n);
-  acoustic_star_states({rl, ul, pl, rr, ur, pr, g}, n, 1e-6, p.data(), u.data(), weak.data());
+  acoustic_star_states(pairs.batch(), n, 1e-6, p.data(), u.data(), weak.data());
   int weak_count = 0, mismatches = 0;
   for (int k = 0; k < n; ++k) {
-    const RiemannResult one = riemann_exact({rl[k], ul[k], pl[k]}, {rr[k], ur[k], pr[k]}, g[k],
+    const RiemannResult one = riemann_exact({pairs.rl[k], pairs.ul[k], pairs.pl[k]},
+                                            {pairs.rr[k], pairs.ur[k], pairs.pr[k]}, pairs.g[k],
                                             1e-6, 40);
     const bool acoustic = one.iterations == 0 && !one.vacuum;
     weak_count += weak[k] != 0.0;
@@ -255,6 +268,32 @@ static void acoustic_batch_tests()
   check(mismatches == 0, "acoustic batch is riemann_exact pair by pair", mismatches, 0);
   // measured: 13820 weak pairs, all of them at most the 20000 perturbed ones
   check(weak_count > n / 4 && weak_count <= n / 2, "acoustic batch finds the weak pairs",
+        weak_count, n / 2);
+}
+
+static void hllc_batch_tests()
+{
+  const BatchPairs pairs(2 * RandomPairs::count);
+  const int n = pairs.n;
+  std::vector<double> p(n), u(n), weak(n);
+  hllc_weak_star_states(pairs.batch(), n, p.data(), u.data(), weak.data());
+  int weak_count = 0, mismatches = 0, weak_jumps = 0;
+  for (int k = 0; k < n; ++k) {
+    const FluidState L{pairs.rl[k], pairs.ul[k], pairs.pl[k]};
+    const FluidState R{pairs.rr[k], pairs.ur[k], pairs.pr[k]};
+    const RiemannResult one = riemann_hllc(L, R, pairs.g[k]);
+    weak_count += weak[k] != 0.0;
+    const double cL = std::sqrt(pairs.g[k] * L.p / L.rho), cR = std::sqrt(pairs.g[k] * R.p / R.rho);
+    const bool weak_jump = std::max(L.p, R.p) < 2.0 * std::min(L.p, R.p) &&
+        std::fabs(R.u - L.u) < 0.25 * (cL + cR) && !one.floored;
+    weak_jumps += weak_jump;
+    // a weak pair is riemann_hllc's answer to the last bit, and every weak jump is flagged
+    mismatches += weak_jump != (weak[k] != 0.0) || (weak[k] != 0.0 && (p[k] != one.p || u[k] != one.u));
+  }
+  std::printf("hllc batch: %d of %d pairs weak\n", weak_count, n);
+  check(mismatches == 0, "hllc batch is riemann_hllc pair by pair", mismatches, 0);
+  // measured: 20417 weak pairs, the 20000 perturbed ones and 417 of the random ones
+  check(weak_count == weak_jumps && weak_count >= n / 2, "hllc batch finds the weak pairs",
         weak_count, n / 2);
 }
 
@@ -338,6 +377,7 @@ static void riemann_tests()
     total_iterations += loose.iterations;
   }
   acoustic_batch_tests();
+  hllc_batch_tests();
 
   check(worst_p < 1e-6, "random pairs: p* within the tolerance", worst_p, 1e-6);
   check(worst_u < 1e-6, "random pairs: u* within the tolerance", worst_u, 1e-6);
