@@ -64,6 +64,16 @@ FIXED_H_CASES = {
     "sph/viscous/single-sum hfixed": CASES["sph/viscous/single-sum"],
     "sph/viscous/double-sum hfixed": CASES["sph/viscous/double-sum"],
     "godunov/sph + viscosity hfixed": CASES["godunov/sph + viscosity"],
+    # the cheaper settings of GSPH + viscosity
+    "godunov/sph order 2 + single sum hfixed": (
+        "pair_style hybrid/overlay godunov/sph order 2 sph/viscous/single-sum\n"
+        "pair_coeff * * godunov/sph 1.6666667\n"
+        "pair_coeff * * sph/viscous/single-sum 0.01"),
+    "godunov/sph order 1 + single sum hfixed": (
+        "pair_style hybrid/overlay godunov/sph order 1 sph/viscous/single-sum\n"
+        "pair_coeff * * godunov/sph 1.6666667\n"
+        "pair_coeff * * sph/viscous/single-sum 0.01"),
+    "godunov/sph order 1 hllc + single sum hfixed": CASES["godunov/sph order 1 hllc + single sum"],
 }
 # LAMMPS's styles: (name, pair lines with {h}, the kernel's support as a multiple of dx or
 # None for our neighbour radius)
