@@ -219,9 +219,6 @@ static void hllc_tests()
   check(via.p == direct.p && via.u == direct.u, "solve_riemann dispatches HLLC", via.p, direct.p);
 }
 
-// the batch of weak jumps (acoustic_star_states) against riemann_exact pair by pair: the
-// random pairs, whose jumps are strong, and as many weak ones (the right state a relative
-// perturbation of the left one of 1e-2 to 1e-6), at the default tolerance 1e-6
 /// n random pairs of RandomPairs, every second one a weak jump (its right state the left one
 /// perturbed by up to +-size in each variable), as columns for the Riemann batches
 struct BatchPairs {
@@ -248,6 +245,9 @@ struct BatchPairs {
   RiemannPairBatch batch() const { return {rl, ul, pl, rr, ur, pr, g}; }
 };
 
+// the batch of weak jumps (acoustic_star_states) against riemann_exact pair by pair: the
+// random pairs, whose jumps are strong, and as many weak ones (the right state a relative
+// perturbation of the left one of 1e-2 to 1e-6), at the default tolerance 1e-6
 static void acoustic_batch_tests()
 {
   const BatchPairs pairs(2 * RandomPairs::count);
@@ -271,6 +271,8 @@ static void acoustic_batch_tests()
         weak_count, n / 2);
 }
 
+// the batch of HLLC's weak jumps (hllc_weak_star_states) against riemann_hllc pair by pair,
+// on the same pairs; a weak jump as riemann_hllc's docs define it, written out here
 static void hllc_batch_tests()
 {
   const BatchPairs pairs(2 * RandomPairs::count);
