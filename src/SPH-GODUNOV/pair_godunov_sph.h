@@ -54,7 +54,7 @@ class PairGodunovSPH : public PairSPHHydroBase {
     double *rho_left, *u_left, *p_left, *rho_right, *u_right, *p_right, *gamma;
     double *u_mean;    // (v_i + v_j) . e / 2, u* of a pressure-free pair
     double *pstar, *ustar;
-    double *weak;    // 1: the exact solver's weak jump, pstar and ustar set by the batch
+    double *weak;    // 1: the solver's weak jump, pstar and ustar set by its batch
   };
   PairBatch pair_batch(int n);    // the arrays for at least n pairs (PairSPHBase::pair_arrays)
 

@@ -103,7 +103,8 @@ namespace detail {
 
   /// riemann_exact past its weak-jump test: the vacuum test, the two-rarefaction guess when
   /// the acoustic one p is below both pressures, and Newton steps. Kept out of line, so that
-  /// the weak-jump test, which decides most pairs of a smooth flow, inlines into the pair loop.
+  /// riemann_exact, whose weak-jump test decides most pairs of a smooth flow, stays small
+  /// where it is inlined (the pair loop's pairs that the batch left).
   [[gnu::noinline]] inline RiemannResult riemann_exact_iterated(const FluidState &L,
                                                                 const FluidState &R,
                                                                 double gamma, double tolerance,

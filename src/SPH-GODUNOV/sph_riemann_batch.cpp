@@ -13,10 +13,14 @@
 #define SPH_GODUNOV_BATCH_CLONES
 #endif
 
-SPH_GODUNOV_BATCH_CLONES
-void SPHGodunov::acoustic_star_states(const RiemannPairBatch &batch, int n, double tolerance,
-                                      double *__restrict p, double *__restrict u,
-                                      double *__restrict weak)
+namespace {
+
+/// weak[k] = 1.0 where star_state(L, R, gamma, p, u) says the pair's jump is weak, with its p
+/// and u; inlined into each solver's clones below
+template <class StarState>
+inline void weak_star_states(const SPHGodunov::RiemannPairBatch &batch, int n,
+                             double *__restrict p, double *__restrict u,
+                             double *__restrict weak, StarState star_state)
 {
   // restrict: the compiler gives up on the run-time checks that 7 inputs and 3 outputs
   // do not overlap
@@ -27,10 +31,10 @@ void SPHGodunov::acoustic_star_states(const RiemannPairBatch &batch, int n, doub
   for (int k = 0; k < n; ++k) {
     // the star state in locals and a double flag: writing through references into p and u,
     // or a flag of another width, keeps the compiler from vectorising the loop for SSE2
-    double CL, CR, pk, uk;
-    weak[k] = detail::acoustic_star_state({rho_left[k], u_left[k], p_left[k]},
-                                          {rho_right[k], u_right[k], p_right[k]}, gamma[k],
-                                          tolerance, CL, CR, pk, uk)
+    double pk, uk;
+    weak[k] = star_state(SPHGodunov::FluidState{rho_left[k], u_left[k], p_left[k]},
+                         SPHGodunov::FluidState{rho_right[k], u_right[k], p_right[k]}, gamma[k],
+                         pk, uk)
         ? 1.0
         : 0.0;
     p[k] = pk;
@@ -38,23 +42,23 @@ void SPHGodunov::acoustic_star_states(const RiemannPairBatch &batch, int n, doub
   }
 }
 
+}    // namespace
+
 SPH_GODUNOV_BATCH_CLONES
-void SPHGodunov::hllc_weak_star_states(const RiemannPairBatch &batch, int n,
-                                       double *__restrict p, double *__restrict u,
-                                       double *__restrict weak)
+void SPHGodunov::acoustic_star_states(const RiemannPairBatch &batch, int n, double tolerance,
+                                      double *p, double *u, double *weak)
 {
-  const double *__restrict rho_left = batch.rho_left, *__restrict u_left = batch.u_left,
-                           *__restrict p_left = batch.p_left;
-  const double *__restrict rho_right = batch.rho_right, *__restrict u_right = batch.u_right,
-                           *__restrict p_right = batch.p_right, *__restrict gamma = batch.gamma;
-  for (int k = 0; k < n; ++k) {
-    double pk, uk;    // locals and a double flag, as above
-    weak[k] = detail::hllc_weak_star_state({rho_left[k], u_left[k], p_left[k]},
-                                           {rho_right[k], u_right[k], p_right[k]}, gamma[k],
-                                           pk, uk)
-        ? 1.0
-        : 0.0;
-    p[k] = pk;
-    u[k] = uk;
-  }
+  weak_star_states(batch, n, p, u, weak,
+                   [tolerance](const FluidState &L, const FluidState &R, double gamma,
+                               double &pk, double &uk) {
+                     double CL, CR;
+                     return detail::acoustic_star_state(L, R, gamma, tolerance, CL, CR, pk, uk);
+                   });
+}
+
+SPH_GODUNOV_BATCH_CLONES
+void SPHGodunov::hllc_weak_star_states(const RiemannPairBatch &batch, int n, double *p,
+                                       double *u, double *weak)
+{
+  weak_star_states(batch, n, p, u, weak, detail::hllc_weak_star_state);
 }
