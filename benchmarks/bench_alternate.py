@@ -6,8 +6,7 @@ On a machine whose speed swings between whole runs, turns of a second or two see
 machine (docs/benchmarks.md). Times are the processes' CPU seconds of the steps alone.
 
 A and B are each a case of bench_hydro.py on its periodic shear lattice (its CASES, its
-FIXED_H_CASES with `fix sph/godunov hfixed dx`, or a LAMMPS_CASES name at our neighbour radius)
-or a LAMMPS input file (its run lines are dropped), optionally followed by @PLUGIN to load
+FIXED_H_CASES with `fix sph/godunov hfixed dx`, or a LAMMPS_CASES name) or a LAMMPS input file (its run lines are dropped), optionally followed by @PLUGIN to load
 that build of the plugin instead of the installed one (to compare two builds).
 
 usage: python benchmarks/bench_alternate.py A B [--chunks 30] [--steps 20] [--size 200]
@@ -22,7 +21,6 @@ import sys
 import tempfile
 
 import bench_hydro
-from pareto import shear_lattice
 
 WORKER = r'''
 import sys, time
@@ -45,24 +43,13 @@ for line in sys.stdin:
 
 def lattice_input(case, n, workdir):
     """bench_hydro's input of one case on the n x n lattice, written to workdir."""
-    dx = 1.0 / n
-    fields = dict(shear_lattice(n), esph=0.9 * dx * dx, dt=0.1 * dx, steps=0)
-    ours = {**{name: (pair, "") for name, pair in bench_hydro.CASES.items()},
-            **{name: (pair, f"hfixed {dx}") for name, pair in bench_hydro.FIXED_H_CASES.items()}}
-    lammps_cases = {name: pair for name, pair, width in bench_hydro.LAMMPS_CASES if width is None}
-    if case in ours:
-        pair, hub = ours[case]
-        text = bench_hydro.OURS.format(pair=pair, extra="", **{**fields, "hub": hub})
-    elif case in lammps_cases:
-        fields["atom_style"] = "sph"
-        text = bench_hydro.LAMMPS_SPH.format(pair=lammps_cases[case].format(h=fields["rc"]),
-                                             **fields)
-    else:
+    texts = dict(bench_hydro.case_inputs(n, 0))
+    if case not in texts:
         sys.exit(f"bench_alternate: {case!r} is neither an input file nor a case of "
-                 f"bench_hydro.py: {', '.join(list(ours) + list(lammps_cases))}")
+                 f"bench_hydro.py: {', '.join(texts)}")
     path = os.path.join(workdir, f"{len(os.listdir(workdir))}.in")
     with open(path, "w") as f:
-        f.write(text)
+        f.write(texts[case])
     return path
 
 

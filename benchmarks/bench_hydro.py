@@ -87,6 +87,20 @@ LAMMPS_CASES = [
 ]
 
 
+def case_inputs(n, steps):
+    """The input of every case on the n x n lattice, in order: (name, text)."""
+    dx = 1.0 / n
+    fields = dict(shear_lattice(n), esph=0.9 * dx * dx, dt=0.1 * dx, steps=steps)
+    ours = [(name, pair, "") for name, pair in CASES.items()] + \
+        [(name, pair, f"hfixed {dx}") for name, pair in FIXED_H_CASES.items()]
+    texts = [(name, OURS.format(pair=pair, extra="thermo_style custom step f_sph[7]",
+                                **{**fields, "hub": hub})) for name, pair, hub in ours]
+    fields["atom_style"] = "sph"
+    texts += [(name, LAMMPS_SPH.format(pair=pair.format(h=fields["rc"] if width is None else width * dx),
+                                       **fields)) for name, pair, width in LAMMPS_CASES]
+    return texts
+
+
 def run(script_text, ranks):
     with tempfile.NamedTemporaryFile("w", suffix=".in", delete=False) as f:
         f.write(script_text)
@@ -114,15 +128,7 @@ def main():
     print(f"{'style':40} {'particles':>9} {'pairs':>6} " +
           " ".join(f"{f'us/p/step {r} rank':>17}" for r in args.ranks) + f" {'ns/pair':>8}")
     for n in args.sizes:
-        dx = 1.0 / n
-        fields = dict(shear_lattice(n), esph=0.9 * dx * dx, dt=0.1 * dx, steps=args.steps)
-        ours = [(name, pair, "") for name, pair in CASES.items()] + \
-            [(name, pair, f"hfixed {dx}") for name, pair in FIXED_H_CASES.items()]
-        texts = [(name, OURS.format(pair=pair, extra="thermo_style custom step f_sph[7]",
-                                    **{**fields, "hub": hub})) for name, pair, hub in ours]
-        fields["atom_style"] = "sph"
-        texts += [(name, LAMMPS_SPH.format(pair=pair.format(h=fields["rc"] if width is None else width * dx),
-                                           **fields)) for name, pair, width in LAMMPS_CASES]
+        texts = case_inputs(n, args.steps)
         # the cells interleaved: each round runs every style once, so that the machine's drift
         # over the minutes of a size shifts every cell alike instead of the last ones
         runs = {(name, ranks): [] for name, _ in texts for ranks in args.ranks}
