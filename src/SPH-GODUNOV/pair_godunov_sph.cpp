@@ -308,7 +308,10 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
       }
 
       // signal speed of the pair for the CFL limit
-      const double approach = std::min(0.0, vR - vL);
+      // min(0, vR - vL), exactly for finite velocities (2d halves without rounding), as
+      // arithmetic: GCC compiles std::min here into a branch the sign of a shear flow defeats
+      const double closing = vR - vL;
+      const double approach = 0.5 * (closing - std::fabs(closing));
       const double speed = c_i + c[j] - approach;
       const double h_min = std::min(h_i, h[j]);
       if (h_min * signal_v < signal_h * speed) {

@@ -159,7 +159,6 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
   double **f = hub_->sph_force();    // the SPH forces alone; the hub adds them to atom->f
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  const double *rho = hub_->density();
   const double *vol = hub_->specific_volume();
   const double *h = hub_->smoothing_length();
   double *dedt = hub_->energy_rate();
@@ -206,7 +205,7 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
       const double cj = eta.at_j * v2.at_hj * fj;
       // zigzag c: the share c of the single-sum operator, which damps the odd-even mode
       const double single_sum =
-          BLEND ? zigzag_ * SPHGodunov::single_sum_coefficient(eta.at_i, eta.at_j, rho[i], rho[j], fi, fj)
+          BLEND ? zigzag_ * SPHGodunov::single_sum_coefficient(eta.at_i, eta.at_j, vol[i], vol[j], fi, fj)
                 : 0.0;
       const double *sigma_j = sigma_[j];
       const double mj = particle_mass(j);

@@ -62,7 +62,7 @@ template <class Kernel> void PairSPHViscousSingleSum::add_viscous_forces(const K
   double **f = hub_->sph_force();    // the SPH forces alone; the hub adds them to atom->f
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  const double *rho = hub_->density();
+  const double *vol = hub_->specific_volume();
   const double *h = hub_->smoothing_length();
   double *dedt = hub_->energy_rate();
   const double s = hub_->mutual_smoothing_factor();
@@ -72,7 +72,10 @@ template <class Kernel> void PairSPHViscousSingleSum::add_viscous_forces(const K
   const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
-    const double mi = particle_mass(i);
+    const double mi = particle_mass(i), vol_i = vol[i];
+    // the host's velocity in locals, which the stores to f would make the compiler load per pair
+    double vi[3] = {0.0, 0.0, 0.0};
+    for (int a = 0; a < DIM; a++) vi[a] = v[i][a];
     double force_i[3] = {0.0, 0.0, 0.0};
     double energy_rate_i = 0.0;
 
@@ -82,13 +85,14 @@ template <class Kernel> void PairSPHViscousSingleSum::add_viscous_forces(const K
       const int j = supported.index[k];
       const auto eta = pair_viscosity(i, j);
       const double coefficient =
-          SPHGodunov::single_sum_coefficient(eta.at_i, eta.at_j, rho[i], rho[j], fi[k], fj[k]);
+          SPHGodunov::single_sum_coefficient(eta.at_i, eta.at_j, vol_i, vol[j], fi[k], fj[k]);
       if (coefficient == 0.0) continue;
       const double mj = particle_mass(j);
+      const double *vj = v[j];
       double term[3], vstar_dot = 0.0;
       for (int a = 0; a < DIM; a++) {
-        term[a] = coefficient * (v[i][a] - v[j][a]);
-        vstar_dot += 0.5 * (v[i][a] + v[j][a]) * term[a];
+        term[a] = coefficient * (vi[a] - vj[a]);
+        vstar_dot += 0.5 * (vi[a] + vj[a]) * term[a];
       }
       const double mimj = mi * mj;
       for (int a = 0; a < DIM; a++) force_i[a] += mimj * term[a];

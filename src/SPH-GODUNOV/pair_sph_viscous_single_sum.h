@@ -25,8 +25,12 @@ class PairSPHViscousSingleSum : public PairSPHViscousBase {
   PairSPHViscousSingleSum(class LAMMPS *);
   void compute(int, int) override;
   void settings(int, char **) override;
-  /// density and h, which the hub always has, and the pair factors
-  void add_requests(FixSPHGodunov &hub) override { hub.request_pair_factors(); }
+  /// the pair factors and the specific volume 1/rho (h the hub always has)
+  void add_requests(FixSPHGodunov &hub) override
+  {
+    hub.request_pair_factors();
+    hub.request_specific_volume();
+  }
   void write_restart_settings(FILE *fp) override { write_viscosity_settings(fp); }
   void read_restart_settings(FILE *fp) override { read_viscosity_settings(fp); }
 

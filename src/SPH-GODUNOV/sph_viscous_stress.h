@@ -38,11 +38,12 @@ inline double harmonic_mean(double a, double b)
 
 /// The single sum's pair coefficient C_ij = (eta_i + eta_j)/(rho_i rho_j) (F_i + F_j)/2, with
 /// grad_i W = F (x_i - x_j): a_i += m_j C_ij (v_i - v_j) is nu Laplacian v (Morris, Fox & Zhu
-/// 1997; docs/theory.md section 3). Symmetric in i and j, and <= 0 since F <= 0.
-inline double single_sum_coefficient(double eta_i, double eta_j, double rho_i, double rho_j,
+/// 1997; docs/theory.md section 3). Symmetric in i and j, and <= 0 since F <= 0. It takes the
+/// specific volumes V = 1/rho, so that a pair multiplies where it would divide.
+inline double single_sum_coefficient(double eta_i, double eta_j, double vol_i, double vol_j,
                                      double f_i, double f_j)
 {
-  return (eta_i + eta_j) / (rho_i * rho_j) * 0.5 * (f_i + f_j);
+  return (eta_i + eta_j) * (vol_i * vol_j) * 0.5 * (f_i + f_j);
 }
 
 }    // namespace SPHGodunov

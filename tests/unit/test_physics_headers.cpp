@@ -644,9 +644,9 @@ int main()
   check_below("harmonic mean of 1 and 4", harmonic_mean(1.0, 4.0) - 1.6, 1e-15);
   check_below("harmonic mean of equal values", harmonic_mean(0.3, 0.3) - 0.3, 1e-15);
   check(harmonic_mean(0.0, 0.0) == 0.0 && harmonic_mean(0.0, 2.0) == 0.0, "harmonic mean of zero", 0.0, 0.0);
-  const double c_ij = single_sum_coefficient(0.2, 0.8, 1.0, 4.0, -3.0, -5.0);
+  const double c_ij = single_sum_coefficient(0.2, 0.8, 1.0, 0.25, -3.0, -5.0);    // rho 1 and 4
   check_below("single-sum coefficient", c_ij - (1.0 / 4.0 * -4.0), 1e-15);
-  check(c_ij == single_sum_coefficient(0.8, 0.2, 4.0, 1.0, -5.0, -3.0), "single-sum symmetric", c_ij, 0.0);
+  check(c_ij == single_sum_coefficient(0.8, 0.2, 0.25, 1.0, -5.0, -3.0), "single-sum symmetric", c_ij, 0.0);
 
   // the point mass: a = -grad phi (central differences with dr = 1e-6, good to about 1e-10), the
   // softened potential at 0 is -GM/eps, the step limit c sqrt(h/|a|) and none without a force
