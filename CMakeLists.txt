@@ -110,18 +110,17 @@ target_compile_definitions(sphgodunovplugin PRIVATE EIGEN_MPL2_ONLY)
 set_target_properties(sphgodunovplugin PROPERTIES PREFIX "" SUFFIX ".so"
                       CXX_VISIBILITY_PRESET hidden)
 # -fno-math-errno: a square root is one instruction, without the branch that sets errno, so
-# that the pair loops' loops of roots and divisions vectorise; nothing reads errno
-target_compile_options(sphgodunovplugin PRIVATE -Wall -Wextra -fno-math-errno)
+# that the pair loops' loops of roots and divisions vectorise; nothing reads errno.
+# -fno-trapping-math: no floating-point traps, so that a value may be computed where a select
+# then discards it, which lets the compiler turn a select into a vector blend (the kernel
+# sums, the Riemann batches) or if-convert it; neither changes a value
+set(SPHGODUNOV_FP_OPTIONS -fno-math-errno -fno-trapping-math)
+target_compile_options(sphgodunovplugin PRIVATE -Wall -Wextra ${SPHGODUNOV_FP_OPTIONS})
 # only the batch exp of the Gaussian kernel may use a vector exp; nothing is linked with
 # -ffast-math, so the floating-point mode of the process stays untouched
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(src/SPH-GODUNOV/sph_exp_batch.cpp PROPERTIES
                               COMPILE_OPTIONS "-ffast-math;-fopenmp-simd")
-  # the Riemann batches vectorise only where sqrt need not set errno and a square root may be
-  # taken where a select then discards it (no floating-point traps: the values are the same),
-  # so in the unit tests too
-  set_source_files_properties(src/SPH-GODUNOV/sph_riemann_batch.cpp PROPERTIES
-                              COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 endif()
 
 # ---- unit tests of the physics headers (no LAMMPS needed) ------------------------
@@ -130,6 +129,7 @@ if(SPHGODUNOV_UNIT_TESTS)
   add_executable(test_physics_headers tests/unit/test_physics_headers.cpp
                  src/SPH-GODUNOV/sph_exp_batch.cpp src/SPH-GODUNOV/sph_riemann_batch.cpp)
   target_include_directories(test_physics_headers PRIVATE src/SPH-GODUNOV)
+  target_compile_options(test_physics_headers PRIVATE ${SPHGODUNOV_FP_OPTIONS})
   target_link_libraries(test_physics_headers PRIVATE Eigen3::Eigen)
   enable_testing()
   add_test(NAME physics_headers COMMAND test_physics_headers)

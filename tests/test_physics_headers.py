@@ -24,14 +24,14 @@ def test_physics_headers(tmp_path):
     subprocess.run(["g++", "-std=c++17", "-O2", "-ffast-math", "-fopenmp-simd", "-c"] + include +
                    [os.path.join(REPO, "src", "SPH-GODUNOV", "sph_exp_batch.cpp"), "-o", str(batch)],
                    check=True)
-    # and the Riemann batches as the plugin builds them (-fno-math-errno -fno-trapping-math,
-    # which let them vectorise)
+    # and the rest as the plugin builds them (-fno-math-errno -fno-trapping-math, which let the
+    # Riemann batches and the kernel sums vectorise)
+    fp_options = ["-fno-math-errno", "-fno-trapping-math"]
     riemann_batch = tmp_path / "sph_riemann_batch.o"
-    subprocess.run(["g++", "-std=c++17", "-O2", "-fno-math-errno", "-fno-trapping-math", "-c"] +
-                   include +
+    subprocess.run(["g++", "-std=c++17", "-O2", "-c"] + fp_options + include +
                    [os.path.join(REPO, "src", "SPH-GODUNOV", "sph_riemann_batch.cpp"), "-o",
                     str(riemann_batch)], check=True)
-    compile_cmd = ["g++", "-std=c++17", "-O2", "-Wall", "-Wextra", "-Werror"] + include + [
+    compile_cmd = ["g++", "-std=c++17", "-O2", "-Wall", "-Wextra", "-Werror"] + fp_options + include + [
         "-isystem", eigen_include(), os.path.join(REPO, "tests", "unit", "test_physics_headers.cpp"),
         str(batch), str(riemann_batch), "-o", str(exe)]
     subprocess.run(compile_cmd, check=True)
