@@ -147,31 +147,35 @@ void PairGodunovSPH::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   for (double &count : counts_) count = 0.0;
   const bool energy = isothermal_cs_ == 0.0;
+  // the keywords that change a pair's work as template arguments: none is tested per pair
   SPHGodunov::with_kernel(hub_->kernel(), domain->dimension, [&](auto kernel) {
-    using K = decltype(kernel);
-    if (order_ == 1) {
-      if (energy)
-        add_hydro_forces<K, false, true, SlopeLimiter::Inutsuka>(kernel);
-      else
-        add_hydro_forces<K, false, false, SlopeLimiter::Inutsuka>(kernel);
-    } else if (energy) {
-      add_second_order_forces<K, true>(kernel);
-    } else {
-      add_second_order_forces<K, false>(kernel);
-    }
+    SPHGodunov::with_volume(volume_, [&](auto volume) {
+      using K = decltype(kernel);
+      constexpr VolumeInterpolation V = decltype(volume)::value;
+      if (order_ == 1) {
+        if (energy)
+          add_hydro_forces<K, false, true, SlopeLimiter::Inutsuka, V>(kernel);
+        else
+          add_hydro_forces<K, false, false, SlopeLimiter::Inutsuka, V>(kernel);
+      } else if (energy) {
+        add_second_order_forces<K, true, V>(kernel);
+      } else {
+        add_second_order_forces<K, false, V>(kernel);
+      }
+    });
   });
   for (int k = 0; k < NSAFEGUARDS; k++) pvector[k] = counts_[k];
 }
 
-template <class Kernel, bool ENERGY>
+template <class Kernel, bool ENERGY, VolumeInterpolation VOLUME>
 void PairGodunovSPH::add_second_order_forces(const Kernel &kernel)
 {
   if (limiter_ == SlopeLimiter::Pairwise)
-    add_hydro_forces<Kernel, true, ENERGY, SlopeLimiter::Pairwise>(kernel);
+    add_hydro_forces<Kernel, true, ENERGY, SlopeLimiter::Pairwise, VOLUME>(kernel);
   else if (limiter_ == SlopeLimiter::Minmod)
-    add_hydro_forces<Kernel, true, ENERGY, SlopeLimiter::Minmod>(kernel);
+    add_hydro_forces<Kernel, true, ENERGY, SlopeLimiter::Minmod, VOLUME>(kernel);
   else
-    add_hydro_forces<Kernel, true, ENERGY, SlopeLimiter::Inutsuka>(kernel);
+    add_hydro_forces<Kernel, true, ENERGY, SlopeLimiter::Inutsuka, VOLUME>(kernel);
 }
 
 /* ----------------------------------------------------------------------
@@ -182,7 +186,8 @@ void PairGodunovSPH::add_second_order_forces(const Kernel &kernel)
    Riemann problem on e_ij = (x_i - x_j)/|x_i - x_j|: j is the left state, i the right one.
 ------------------------------------------------------------------------- */
 
-template <class Kernel, bool SECOND_ORDER, bool ENERGY, SlopeLimiter LIMITER>
+template <class Kernel, bool SECOND_ORDER, bool ENERGY, SlopeLimiter LIMITER,
+          VolumeInterpolation VOLUME>
 void PairGodunovSPH::add_hydro_forces(const Kernel &)
 {
   constexpr int DIM = Kernel::dimension;
@@ -200,7 +205,7 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
   double **grad_p = hub_->pressure_gradient();
   const double s = hub_->mutual_smoothing_factor();
   const double half_dt = 0.5 * hub_->centring_timestep();
-  const bool cubic = volume_ == VolumeInterpolation::Cubic;
+  constexpr bool CUBIC = VOLUME == VolumeInterpolation::Cubic;
   const int *type = atom->type;
   const bool shock_switch = shock_switch_;
   const auto particle_mass = hub_->particle_masses();
@@ -241,7 +246,7 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
     const double rho_i = rho[i], p_i = p[i], c_i = c[i], h_i = h[i];
     double grad_rho_i[3] = {0.0, 0.0, 0.0}, grad_p_i[3] = {0.0, 0.0, 0.0};
     double grad_v_i[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    if (SECOND_ORDER || cubic) std::copy(grad_rho[i], grad_rho[i] + DIM, grad_rho_i);
+    if constexpr (SECOND_ORDER || CUBIC) std::copy(grad_rho[i], grad_rho[i] + DIM, grad_rho_i);
     if (SECOND_ORDER) {
       std::copy(grad_p[i], grad_p[i] + DIM, grad_p_i);
       std::copy(grad_v[i], grad_v[i] + 9, grad_v_i);
@@ -260,7 +265,7 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
       }
       FluidState left{rho[j], vL, p[j]}, right{rho_i, vR, p_i};
       double slope_rho_i = 0.0, slope_rho_j = 0.0;
-      if (SECOND_ORDER || cubic)
+      if constexpr (SECOND_ORDER || CUBIC)
         for (int b = 0; b < DIM; b++) {
           slope_rho_i += grad_rho_i[b] * e[b];
           slope_rho_j += grad_rho[j][b] * e[b];
@@ -327,8 +332,7 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
       batch.rho_right[k] = right.rho;
       batch.u_right[k] = right.u;
       batch.p_right[k] = right.p;
-      batch.gamma[k] =
-          isothermal_cs_ > 0.0 ? 1.0 : 0.5 * (gamma_of_type[type[i]] + gamma_of_type[type[j]]);
+      batch.gamma[k] = ENERGY ? 0.5 * (gamma_of_type[type[i]] + gamma_of_type[type[j]]) : 1.0;
       batch.u_mean[k] = 0.5 * (vL + vR);
     }
 
@@ -373,7 +377,7 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
       const int j = batch.index[k];
       const double *del = batch.del + DIM * k;
       const double inv_r = batch.inv_r[k];
-      const auto v2 = SPHGodunov::pair_volumes(volume_, vol_i, vol[j], batch.r[k],
+      const auto v2 = SPHGodunov::pair_volumes(VOLUME, vol_i, vol[j], batch.r[k],
                                                inv_r * inv_r, h_i, h[j], batch.slope_rho_i[k],
                                                batch.slope_rho_j[k]);
       const double bracket = v2.at_hi * batch.fi[k] + v2.at_hj * batch.fj[k];

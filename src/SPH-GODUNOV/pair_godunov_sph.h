@@ -60,9 +60,11 @@ class PairGodunovSPH : public PairSPHHydroBase {
 
   void reset_settings();    // the defaults of every keyword
 
-  template <class Kernel, bool SECOND_ORDER, bool ENERGY, SPHGodunov::SlopeLimiter LIMITER>
+  template <class Kernel, bool SECOND_ORDER, bool ENERGY, SPHGodunov::SlopeLimiter LIMITER,
+            SPHGodunov::VolumeInterpolation VOLUME>
   void add_hydro_forces(const Kernel &);
-  template <class Kernel, bool ENERGY> void add_second_order_forces(const Kernel &);
+  template <class Kernel, bool ENERGY, SPHGodunov::VolumeInterpolation VOLUME>
+  void add_second_order_forces(const Kernel &);
 };
 
 }    // namespace LAMMPS_NS

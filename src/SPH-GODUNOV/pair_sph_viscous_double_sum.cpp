@@ -132,12 +132,20 @@ void PairSPHViscousDoubleSum::compute(int eflag, int vflag)
     sigma_i = SPHGodunov::shear_stress(Eigen::Map<const RowMatrix3>(grad[i]), trace_fac, dim);
   }
 
-  // zigzag 0 (the paper's double sum) compiles without the blend
+  // zigzag 0 (the paper's double sum) compiles without the blend, and each V^2 form on its own
   SPHGodunov::with_kernel(hub_->kernel(), dim, [&](auto kernel) {
-    if (zigzag_ > 0.0)
-      add_viscous_forces<decltype(kernel), true>(kernel);
-    else
-      add_viscous_forces<decltype(kernel), false>(kernel);
+    using K = decltype(kernel);
+    using VI = VolumeInterpolation;
+    if (zigzag_ > 0.0) {
+      if (volume_ == VI::Point)
+        add_viscous_forces<K, true, VI::Point>(kernel);
+      else
+        add_viscous_forces<K, true, VI::Linear>(kernel);
+    } else if (volume_ == VI::Point) {
+      add_viscous_forces<K, false, VI::Point>(kernel);
+    } else {
+      add_viscous_forces<K, false, VI::Linear>(kernel);
+    }
   });
 }
 
@@ -151,7 +159,7 @@ void PairSPHViscousDoubleSum::compute(int eflag, int vflag)
    a_i += m_j P_ij, a_j -= m_i P_ij.
 ------------------------------------------------------------------------- */
 
-template <class Kernel, bool BLEND>
+template <class Kernel, bool BLEND, VolumeInterpolation VOLUME>
 void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
 {
   constexpr int DIM = Kernel::dimension;
@@ -198,7 +206,7 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
       const int j = pair_index[k];
       const double fi = pair_fi[k], fj = pair_fj[k];
       const double *del = pair_del + DIM * k;
-      const auto v2 = SPHGodunov::point_or_linear_volumes(volume_, vol[i], vol[j],
+      const auto v2 = SPHGodunov::point_or_linear_volumes(VOLUME, vol[i], vol[j],
                                                           pair_inv_rsq[k], h[i], h[j]);
       const auto eta = pair_viscosity(i, j);
       const double ci = eta.at_i * v2.at_hi * fi;

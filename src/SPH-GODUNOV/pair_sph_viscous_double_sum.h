@@ -40,7 +40,8 @@ class PairSPHViscousDoubleSum : public PairSPHViscousBase {
 
   void grow_arrays();
   /// BLEND: zigzag > 0, the pair term blended with the single sum's
-  template <class Kernel, bool BLEND> void add_viscous_forces(const Kernel &);
+  template <class Kernel, bool BLEND, SPHGodunov::VolumeInterpolation VOLUME>
+  void add_viscous_forces(const Kernel &);
 };
 
 }    // namespace LAMMPS_NS

@@ -9,6 +9,7 @@
 #define SPH_GODUNOV_VOLUME_H
 
 #include <cmath>
+#include <type_traits>
 
 namespace SPHGodunov {
 
@@ -81,6 +82,19 @@ inline PairVolumes pair_volumes(VolumeInterpolation kind, double vol_i, double v
   const double dvol_i = -drho_i * vol_i * vol_i, dvol_j = -drho_j * vol_j * vol_j;
   return {volume_squared_cubic(vol_i, vol_j, dvol_i, dvol_j, delta, h_i),
           volume_squared_cubic(vol_i, vol_j, dvol_i, dvol_j, delta, h_j)};
+}
+
+/// Calls body(std::integral_constant<VolumeInterpolation, kind>()) for the form given, so that
+/// a pair loop is compiled once per form and tests none per pair.
+template <class Body> void with_volume(VolumeInterpolation kind, Body &&body)
+{
+  using VI = VolumeInterpolation;
+  if (kind == VI::Point)
+    body(std::integral_constant<VI, VI::Point>());
+  else if (kind == VI::Cubic)
+    body(std::integral_constant<VI, VI::Cubic>());
+  else
+    body(std::integral_constant<VI, VI::Linear>());
 }
 
 }    // namespace SPHGodunov
