@@ -2,9 +2,9 @@
 """Benchmark (not a test): how a run divides among MPI ranks. A periodic 2D lattice of
 n x n particles (a shear flow, rho = 1) with GSPH order 2 and the double sum (hybrid/overlay),
 or the viscosity alone; on 1 and 2 ranks it gives the loop time and the parallel efficiency
-T1/(P TP) (the median of --repeat runs each); on more ranks, oversubscribed on this machine
-(--count-ranks), only the counts: owned and ghost atoms per rank (LAMMPS's end-of-run
-histograms), from which the values and bytes each rank sends per step follow
+T1/(P TP) (the medians of --repeat rounds of one run on each); on more ranks, oversubscribed
+on this machine (--count-ranks), only the counts: owned and ghost atoms per rank (LAMMPS's
+end-of-run histograms), from which the values and bytes each rank sends per step follow
 (docs/benchmarks.md, "Across ranks").
 
 usage: python benchmarks/bench_scaling.py [--n 200] [--steps 50] [--repeat 3]
@@ -49,10 +49,15 @@ def main():
           f"{'owned/rank':>10} {'ghosts/rank':>11} {'ghost/owned':>11}")
     for name, pair in CASES.items():
         serial = None
+        # the timed runs in rounds of one run on 1 rank and one on 2, so that the machine's drift
+        # shifts both alike; the counting runs once each
+        timed = {1: [], 2: []}
+        for _ in range(args.repeat):
+            for ranks in timed:
+                timed[ranks].append(run(args.n, args.steps, pair, ranks))
         for ranks in [1, 2] + args.count_ranks:
             timed_ranks = ranks <= 2
-            runs = [run(args.n, args.steps if timed_ranks else 2, pair, ranks)
-                    for _ in range(args.repeat if timed_ranks else 1)]
+            runs = timed[ranks] if timed_ranks else [run(args.n, 2, pair, ranks)]
             seconds = statistics.median(r[0] for r in runs)
             _, atoms, nsteps, stats = runs[-1]
             owned, ghosts = stats["Nlocal"][0], stats["Nghost"][0]
