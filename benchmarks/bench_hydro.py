@@ -125,7 +125,8 @@ def main():
     parser.add_argument("--ranks", type=int, nargs="+", default=[1, 2])
     parser.add_argument("--repeat", type=int, default=3)
     args = parser.parse_args()
-    print(f"{'style':40} {'particles':>9} {'pairs':>6} " +
+    width = max(len(name) for name, _ in case_inputs(1, 0))
+    print(f"{'style':{width}} {'particles':>9} {'pairs':>6} " +
           " ".join(f"{f'us/p/step {r} rank':>17}" for r in args.ranks) + f" {'ns/pair':>8}")
     for n in args.sizes:
         texts = case_inputs(n, args.steps)
@@ -140,7 +141,7 @@ def main():
             cells = [(statistics.median(r[0] for r in runs[name, ranks]), runs[name, ranks][0][1],
                       runs[name, ranks][0][2]) for ranks in args.ranks]
             cost, atoms, pairs = cells[0]
-            print(f"{name:40} {atoms:9d} {pairs:6.1f} " +
+            print(f"{name:{width}} {atoms:9d} {pairs:6.1f} " +
                   " ".join(f"{c[0]:17.3f}" for c in cells) + f" {1e3 * cost / pairs:8.1f}",
                   flush=True)
 

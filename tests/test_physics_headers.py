@@ -31,9 +31,10 @@ def test_physics_headers(tmp_path):
     subprocess.run(["g++", "-std=c++17", "-O2", "-c"] + fp_options + include +
                    [os.path.join(REPO, "src", "SPH-GODUNOV", "sph_riemann_batch.cpp"), "-o",
                     str(riemann_batch)], check=True)
-    compile_cmd = ["g++", "-std=c++17", "-O2", "-Wall", "-Wextra", "-Werror"] + fp_options + include + [
-        "-isystem", eigen_include(), os.path.join(REPO, "tests", "unit", "test_physics_headers.cpp"),
-        str(batch), str(riemann_batch), "-o", str(exe)]
+    compile_cmd = (["g++", "-std=c++17", "-O2", "-Wall", "-Wextra", "-Werror"] + fp_options +
+                   include + ["-isystem", eigen_include(),
+                              os.path.join(REPO, "tests", "unit", "test_physics_headers.cpp"),
+                              str(batch), str(riemann_batch), "-o", str(exe)])
     subprocess.run(compile_cmd, check=True)
     result = subprocess.run([str(exe)], capture_output=True, text=True)
     print(result.stdout)

@@ -147,7 +147,8 @@ void PairGodunovSPH::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   for (double &count : counts_) count = 0.0;
   const bool energy = isothermal_cs_ == 0.0;
-  // the keywords that change a pair's work as template arguments: none is tested per pair
+  // the keywords that change a pair's work (order, energy equation, limiter, V^2 form) as
+  // template arguments, so that no pair tests them
   SPHGodunov::with_kernel(hub_->kernel(), domain->dimension, [&](auto kernel) {
     SPHGodunov::with_volume(volume_, [&](auto volume) {
       using K = decltype(kernel);
