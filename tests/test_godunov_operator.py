@@ -1,6 +1,7 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """pair_style godunov/sph and sph/standard without time integration: a uniform state feels no
-force, momentum and energy rates cancel pair by pair, the isothermal option, GPH, bad input."""
+force, momentum and energy rates cancel pair by pair, the isothermal option, GPH, the
+signal-speed limit of the step, bad input."""
 
 import numpy as np
 import pytest
@@ -78,6 +79,43 @@ def test_isothermal_option_skips_the_energy_equation(lmp):
     """)
     assert np.abs(energy_rate(lmp)).max() == 0.0
     assert np.abs(per_atom(lmp, "f")).max() > 0.0
+
+
+def signal_speed_limit(x, v, h, c, reach):
+    """min over the pairs inside the mutual support (r < reach max(h_i, h_j), periodic unit box)
+    of min(h_i, h_j) / (c_i + c_j - min(0, (v_i - v_j) . e_ij)), e_ij = (x_i - x_j)/r"""
+    d = x[:, None, :] - x[None, :, :]
+    d -= np.round(d)    # the nearest periodic image
+    r = np.sqrt((d ** 2).sum(axis=2))
+    inside = (r > 0.0) & (r < reach * np.maximum(h[:, None], h[None, :]))
+    closing = ((v[:, None, :] - v[None, :, :]) * d).sum(axis=2) / np.where(r > 0.0, r, 1.0)
+    speed = c[:, None] + c[None, :] - np.minimum(0.0, closing)
+    return (np.minimum(h[:, None], h[None, :]) / speed)[inside].min()
+
+
+@pytest.mark.parametrize("pair", ["godunov/sph order 1", "godunov/sph order 2",
+                                  "godunov/sph order 1 solver hllc"])
+def test_signal_speed_limit_counts_the_approach_of_each_pair(lmp, pair):
+    # The step's signal-speed limit ccfl min h/(c_i + c_j - min(0, u_R - u_L)) over the pairs
+    # against the same minimum taken here over every pair: a compression wave v_x = 0.3 sin(2 pi x)
+    # on a disordered lattice with c = 1 everywhere, where pairs approach at up to 0.51 and part
+    # at as much. Measured: equal to the last bit for the three settings; without the approach
+    # term the limit would be 1.22 times longer (expected / at_rest = 0.82).
+    dx = periodic_lattice(lmp, 16, eta=1.2, margin=1.3)
+    lmp.commands_string(f"""
+        displace_atoms all random {0.2 * dx} {0.2 * dx} 0 4471 units box
+        variable vx atom 0.3*sin(2*PI*x)
+        velocity all set v_vx 0.0 0 units box
+        pair_style {pair} isothermal 1.0
+        pair_coeff * *
+        fix int all sph/godunov/integrate ccfl 0.3
+        run 0
+    """)
+    x, v, h = per_atom(lmp, "x")[:, :2], per_atom(lmp, "v")[:, :2], per_atom(lmp, "d_h")
+    expected = signal_speed_limit(x, v, h, np.ones(len(h)), 3.0 * np.sqrt(2.0))
+    at_rest = h.min() / 2.0
+    assert expected < 0.9 * at_rest    # the approach term matters here
+    assert lmp.extract_fix("int", 0, 1, 2) == pytest.approx(0.3 * expected, rel=1e-14)
 
 
 # measured: second-order GSPH and first-order GSPH continue to the last bit; isothermal and
