@@ -5,7 +5,7 @@ signal-speed limit of the step, bad input."""
 
 import numpy as np
 import pytest
-
+import reference
 from conftest import energy_rate, per_atom, periodic_lattice
 
 
@@ -84,8 +84,7 @@ def test_isothermal_option_skips_the_energy_equation(lmp):
 def signal_speed_limit(x, v, h, c, reach):
     """min over the pairs inside the mutual support (r < reach max(h_i, h_j), periodic unit box)
     of min(h_i, h_j) / (c_i + c_j - min(0, (v_i - v_j) . e_ij)), e_ij = (x_i - x_j)/r"""
-    d = x[:, None, :] - x[None, :, :]
-    d -= np.round(d)    # the nearest periodic image
+    d = reference.separations(x)
     r = np.sqrt((d ** 2).sum(axis=2))
     inside = (r > 0.0) & (r < reach * np.maximum(h[:, None], h[None, :]))
     closing = ((v[:, None, :] - v[None, :, :]) * d).sum(axis=2) / np.where(r > 0.0, r, 1.0)
@@ -111,7 +110,7 @@ def test_signal_speed_limit_counts_the_approach_of_each_pair(lmp, pair):
         fix int all sph/godunov/integrate ccfl 0.3
         run 0
     """)
-    x, v, h = per_atom(lmp, "x")[:, :2], per_atom(lmp, "v")[:, :2], per_atom(lmp, "d_h")
+    x, v, h = per_atom(lmp, "x"), per_atom(lmp, "v"), per_atom(lmp, "d_h")
     expected = signal_speed_limit(x, v, h, np.ones(len(h)), 3.0 * np.sqrt(2.0))
     at_rest = h.min() / 2.0
     assert expected < 0.9 * at_rest    # the approach term matters here

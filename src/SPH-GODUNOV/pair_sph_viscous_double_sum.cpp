@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 using namespace LAMMPS_NS;
 using SPHGodunov::VolumeInterpolation;
@@ -136,16 +137,17 @@ void PairSPHViscousDoubleSum::compute(int eflag, int vflag)
   SPHGodunov::with_kernel(hub_->kernel(), dim, [&](auto kernel) {
     using K = decltype(kernel);
     using VI = VolumeInterpolation;
-    if (zigzag_ > 0.0) {
+    auto with_form = [&](auto blend) {    // the two forms the double sum has
+      constexpr bool BLEND = decltype(blend)::value;
       if (volume_ == VI::Point)
-        add_viscous_forces<K, true, VI::Point>(kernel);
+        add_viscous_forces<K, BLEND, VI::Point>(kernel);
       else
-        add_viscous_forces<K, true, VI::Linear>(kernel);
-    } else if (volume_ == VI::Point) {
-      add_viscous_forces<K, false, VI::Point>(kernel);
-    } else {
-      add_viscous_forces<K, false, VI::Linear>(kernel);
-    }
+        add_viscous_forces<K, BLEND, VI::Linear>(kernel);
+    };
+    if (zigzag_ > 0.0)
+      with_form(std::true_type());
+    else
+      with_form(std::false_type());
   });
 }
 
