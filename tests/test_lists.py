@@ -11,7 +11,7 @@ import pytest
 from lammps import lammps
 from scipy.spatial import cKDTree
 
-from conftest import by_position, lattice_commands, per_atom, ring_commands, run_lmp
+from conftest import by_position, energy_rate, lattice_commands, per_atom, ring_commands, run_lmp
 
 FIELDS = ("x", "v", "d_rho", "d_h")
 
@@ -120,14 +120,53 @@ def test_a_growing_smoothing_length_gets_a_new_list(tmp_path):
         assert np.abs(cutoff[name] - support[name]).max() < bound, name
 
 
-@pytest.mark.parametrize("nprocs", [2, 3])
-def test_support_lists_are_independent_of_the_number_of_ranks(tmp_path, nprocs):
+SHEAR = """
+    variable vx atom 0.2*sin(2*PI*y)
+    velocity all set v_vx 0.05 0 units box
+    set group all d_u 2.5
+    displace_atoms all random 0.01 0.01 0 4471 units box
+"""
+STYLES = {
+    "godunov/sph": "pair_style godunov/sph order 2\npair_coeff * * 1.4\n",
+    "double sum": "pair_style sph/viscous/double-sum\npair_coeff * * 0.1\n",
+    "single sum": "pair_style sph/viscous/single-sum\npair_coeff * * 0.1\n",
+}
+
+
+def forces_with_newton(newton, style):
+    """f and de/dt of run 0 on a disordered sheared lattice with lists support, neighbor multi"""
+    lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    lmp.commands_string(f"newton {newton}\n" + lattice_commands(16, eta=1.2, margin=1.3,
+                                                                lists="support") + SHEAR)
+    lmp.commands_string(f"neighbor {0.3 / 16} multi\n" + STYLES[style] + "run 0")
+    result = per_atom(lmp, "f"), energy_rate(lmp)
+    lmp.close()
+    return result
+
+
+@pytest.mark.parametrize("style", STYLES)
+def test_support_lists_with_newton_off_give_the_forces_of_newton_on(style):
+    # With newton off each rank keeps its pairs with ghosts (periodic images on one rank) and
+    # adds to its own atom. Measured: f 4.5e-17 (|f| up to 8.4e-3), de/dt 1.7e-15 apart for
+    # godunov/sph, f 1e-17 and de/dt 1.4e-16 for the viscous styles; before, a pair with a
+    # ghost was kept once as with newton on and half its force was lost (4.3e-2 in f, 1.6 in
+    # de/dt, 158 of 256 atoms wrong)
+    force_on, dedt_on = forces_with_newton("on", style)
+    force_off, dedt_off = forces_with_newton("off", style)
+    assert np.abs(force_on).max() > 1e-3
+    assert np.abs(force_off - force_on).max() < 2e-16
+    assert np.abs(dedt_off - dedt_on).max() < 5e-15
+
+
+@pytest.mark.parametrize("nprocs, newton", [(2, "on"), (3, "on"), (3, "off")])
+def test_support_lists_are_independent_of_the_number_of_ranks(tmp_path, nprocs, newton):
     # The periodic flow on 1 and on 2 or 3 ranks (ghosts from other ranks and periodic images;
-    # the pair kept by one rank of two), compared by position (create_atoms numbers the atoms
-    # by rank): measured x 1.1e-16, v 2.8e-16 apart
+    # the pair kept by one rank of two, or by both with newton off), compared by position
+    # (create_atoms numbers the atoms by rank): measured x 1.1e-16, v 2.8e-16 apart
     script = tmp_path / "in.flow"
     dump = tmp_path / "flow_{}.dump"
-    script.write_text(lattice_commands(16, lists="support", margin=1.3) + FLOW + "run 40\n"
+    script.write_text(f"newton {newton}\n" + lattice_commands(16, lists="support", margin=1.3) +
+                      FLOW + "run 40\n"
                       "write_dump all custom ${out} id x y vx vy d_rho d_h modify sort id "
                       "format float %.17g\n")
     states = {}

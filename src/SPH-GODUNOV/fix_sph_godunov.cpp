@@ -464,7 +464,8 @@ void FixSPHGodunov::size_lists_to_supports()
      half_: each pair once, r < max(W_i, W_j) + skin (the pair terms, which
             use F(r, mutual h_i) and F(r, mutual h_j)); a pair with a ghost is
             kept by the rank whose owned atom is further down in z, y, x, as
-            LAMMPS's newton-on half lists do
+            LAMMPS's newton-on half lists do (newton off: by both ranks, each
+            adding to its own atom, as LAMMPS's newton-off half lists do)
 ------------------------------------------------------------------------- */
 
 void FixSPHGodunov::setup_post_neighbor()
@@ -483,6 +484,7 @@ void FixSPHGodunov::trim_lists()
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const double skin = neighbor->skin;
+  const int newton_pair = force->newton_pair;
   const int inum = list_->inum;
   const int *ilist = list_->ilist;
   size_t total = 0;
@@ -519,7 +521,8 @@ void FixSPHGodunov::trim_lists()
       pair_rsq_[entry] = rsq;
       full_count[i] += rsq < own_i;
       if (j < nlocal) full_count[j] += rsq < own_sq(j);
-      const bool mine = j < nlocal ||
+      // newton off: each rank keeps its pairs with ghosts and adds to its own atom alone
+      const bool mine = j < nlocal || !newton_pair ||
           xj[2] > xi[2] || (xj[2] == xi[2] && (xj[1] > xi[1] || (xj[1] == xi[1] && xj[0] > xi[0])));
       const double pair = std::max(reach_[i], reach_[j]) + skin;
       if (mine && rsq < pair * pair) *half++ = j;
