@@ -165,9 +165,6 @@ ERRORS = [
      "Expected integer parameter instead of 'many'"),
     ("hub", GODUNOV + "fix int all sph/godunov/integrate rkl2 8\nrun 0",
      "rkl2 substeps the viscous forces, but pair style godunov/sph has no viscous style"),
-    ("hub", VISCOUS + "fix int all sph/godunov/integrate rkl2 8\n"
-            "fix grow all deform 1 x erate 0.01 remap v\nrun 0",
-     "forwards the ghosts' velocities as they are, which fix deform remap v would shift"),
     ("hub", VISCOUS + "group left id <= 32\ngroup right id > 32\n"
             "fix a left sph/godunov/integrate rkl2 4\nfix b right sph/godunov/integrate\nrun 0",
      "Fix sph/godunov/integrate a rkl2: another fix sph/godunov/integrate is defined"),

@@ -177,7 +177,7 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
   size_peratom_cols = 0;
   peratom_freq = 1;
   comm_forward = GRADIENT_COMPONENTS + 6;
-  comm_reverse = 4;    // SPH force and de/dt of ghost atoms
+  comm_reverse = 7;    // SPH force and de/dt of ghost atoms, and v with fix deform remap v
   dynamic_group_allow = 0;
 }
 
@@ -401,9 +401,6 @@ void FixSPHGodunov::collect_requests()
     error->all(FLERR, "Fix sph/godunov/integrate rkl2 substeps the viscous forces, but pair style "
                "{} has no viscous style (sph/viscous/double-sum or sph/viscous/single-sum); "
                "drop rkl2", force->pair_style);
-  if (viscous_substeps_ && domain->deform_vremap)
-    error->all(FLERR, "Fix sph/godunov/integrate rkl2 forwards the ghosts' velocities as they are, "
-               "which fix deform remap v would shift; use remap x or no rkl2");
 }
 
 void FixSPHGodunov::init_list(int, NeighList *ptr)
@@ -1467,7 +1464,7 @@ template <class Visit> void FixSPHGodunov::visit_gradients(int i, Visit &&visit)
     for (int c = 0; c < 3; ++c) visit(pressure_gradient_[i][c]);
 }
 
-int FixSPHGodunov::pack_forward_comm(int n, int *list, double *buf, int, int *)
+int FixSPHGodunov::pack_forward_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
 {
   int m = 0;
   if (comm_stage_ == CommStage::DensityAndSmoothing) {
@@ -1480,9 +1477,22 @@ int FixSPHGodunov::pack_forward_comm(int n, int *list, double *buf, int, int *)
       if (pressure_source_) buf[m++] = u[list[k]];
     }
   } else if (comm_stage_ == CommStage::Velocity) {
+    // an image across a sheared periodic boundary (fix deform remap v) moves with the box's
+    // shear, as LAMMPS's own communication of ghost velocities has it
     double **v = atom->v;
-    for (int k = 0; k < n; ++k)
-      for (int a = 0; a < 3; ++a) buf[m++] = v[list[k]][a];
+    double shift[3] = {0.0, 0.0, 0.0};
+    const bool sheared = pbc_flag && domain->deform_vremap;
+    if (sheared) {
+      const double *rate = domain->h_rate;
+      shift[0] = pbc[0] * rate[0] + pbc[5] * rate[5] + pbc[4] * rate[4];
+      shift[1] = pbc[1] * rate[1] + pbc[3] * rate[3];
+      shift[2] = pbc[2] * rate[2];
+    }
+    const int *mask = atom->mask;
+    for (int k = 0; k < n; ++k) {
+      const bool moves = sheared && (mask[list[k]] & domain->deform_groupbit);
+      for (int a = 0; a < 3; ++a) buf[m++] = v[list[k]][a] + (moves ? shift[a] : 0.0);
+    }
   } else if (comm_stage_ == CommStage::VelocityGradient) {
     for (int k = 0; k < n; ++k)
       for (int c = 0; c < GRADIENT_COMPONENTS; ++c) buf[m++] = velocity_gradient_[list[k]][c];
@@ -1528,9 +1538,12 @@ int FixSPHGodunov::pack_reverse_comm(int n, int first, double *buf)
     for (int i = first; i < first + n; ++i) visit_gradients(i, [&](double &g) { buf[m++] = g; });
     return m;
   }
+  const bool sheared = domain->deform_vremap;
   for (int i = first; i < first + n; ++i) {
     for (int a = 0; a < 3; ++a) buf[m++] = sph_force_[i][a];
     buf[m++] = energy_rate_[i];
+    if (sheared)
+      for (int a = 0; a < 3; ++a) buf[m++] = atom->v[i][a];
   }
   return m;
 }
@@ -1546,10 +1559,21 @@ void FixSPHGodunov::unpack_reverse_comm(int n, int *list, double *buf)
     for (int k = 0; k < n; ++k) visit_gradients(list[k], [&](double &g) { g += buf[m++]; });
     return;
   }
+  // de/dt is the rate of e = u + v^2/2 in the frame of the velocities the pair styles read; an
+  // image across a sheared periodic boundary (fix deform remap v) moves at v + dv, so its
+  // de/dt is that of a frame moving at dv: the owner's is de/dt - dv . f/m (docs/design.md)
+  const bool sheared = domain->deform_vremap;
   for (int k = 0; k < n; ++k) {
     const int i = list[k];
-    for (int a = 0; a < 3; ++a) sph_force_[i][a] += buf[m++];
-    energy_rate_[i] += buf[m++];
+    const double *force = buf + m;
+    for (int a = 0; a < 3; ++a) sph_force_[i][a] += force[a];
+    double rate = buf[m + 3];
+    m += 4;
+    if (sheared) {
+      const double inv_mass = 1.0 / particle_mass(i);
+      for (int a = 0; a < 3; ++a) rate -= (buf[m++] - atom->v[i][a]) * force[a] * inv_mass;
+    }
+    energy_rate_[i] += rate;
   }
 }
 
