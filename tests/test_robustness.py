@@ -367,3 +367,55 @@ def test_wave_in_gravity_conserves_total_energy(gravity):
     if gravity:
         assert lmp.last_thermo()["KinEng"] > 1e-3
     lmp.close()
+
+
+def single_row(gradient):
+    """32 particles on one row (y = 0) of a 2d box, a transverse and a longitudinal wave, the
+    double sum with nu = 0.01; the kinetic energy every 50 steps to 400 and the hub's count of
+    atoms that kept eq. (15)"""
+    n = 32
+    dx = 1.0 / n
+    lmp = fresh()
+    lmp.commands_string(f"""
+        units lj
+        dimension 2
+        boundary p f p
+        atom_style atomic
+        comm_modify vel yes
+        region box block 0 1 -0.5 0.5 -0.5 0.5 units box
+        create_box 1 box
+        variable k loop {n}
+        label row
+        create_atoms 1 single $((v_k-0.5)*{dx}) 0.0 0.0 units box
+        next k
+        jump SELF row
+        mass 1 {dx}
+        neighbor {0.3 * dx} bin
+        fix sph all sph/godunov cutoff 0.3
+        pair_style sph/viscous/double-sum gradient {gradient}
+        pair_coeff * * 0.01
+        variable vx atom 0.01*cos(2*PI*x)
+        variable vy atom 0.01*sin(2*PI*x)
+        velocity all set v_vx v_vy 0 units box
+        fix integrate all sph/godunov/integrate
+    """)
+    energies = []
+    for _ in range(8):
+        lmp.command("run 50")
+        energies.append(lmp.get_thermo("ke"))
+    kept = lmp.extract_fix("sph", 0, 1, 7)
+    lmp.close()
+    return np.array(energies), kept
+
+
+def test_a_single_row_keeps_the_uncorrected_gradient_and_decays():
+    # A row's first moment has no y extent: singular, and of order (eps/h)^2 once the wave
+    # displaces the row by eps, where its inverse amplified the y differences until h grew
+    # past the cutoff (before: "smoothing length ... needs a kernel support" at t = 1.6). Every
+    # atom keeps eq. (15) and is counted; the kinetic energy decays as with gradient
+    # symmetric, to the last bit (measured 5.6e-7 to 2.5e-9 over t = 11.7)
+    corrected, kept = single_row("corrected")
+    symmetric, _ = single_row("symmetric")
+    assert kept == 32
+    assert np.all(np.diff(corrected) < 0.0) and corrected[-1] < 1e-2 * corrected[0]
+    assert np.array_equal(corrected, symmetric)

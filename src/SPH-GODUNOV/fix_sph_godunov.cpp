@@ -77,7 +77,8 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), half_list_(nullptr),
     half_request_(nullptr), viscous_scale_local_(0.0),
     signal_scale_local_(0.0), last_iterations_(0), last_passes_(0), last_iterated_(0),
-    last_capped_(0), last_outgrown_(0), last_near_reach_(0), centring_dt_(0.0)
+    last_capped_(0), last_outgrown_(0), last_near_reach_(0), last_uncorrected_(0),
+    centring_dt_(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sph_godunov);
   if (igroup != 0) error->all(FLERR, "Fix sph/godunov must use group all, not {}", arg[1]);
@@ -170,7 +171,7 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
   }
 
   vector_flag = 1;
-  size_vector = 7;
+  size_vector = 8;
   global_freq = 1;
   extvector = 0;
   peratom_flag = 1;
@@ -1208,6 +1209,7 @@ void FixSPHGodunov::compute_gradients(const Kernel &)
   const int *ilist = neighbours.ilist;
   const int *numneigh = neighbours.numneigh;
   int *const *firstneigh = neighbours.firstneigh;
+  bigint uncorrected = 0;
   if (KEEP) {
     stage_gradient_first_.resize(inum + 1);
     stage_gradient_index_.clear();
@@ -1265,9 +1267,11 @@ void FixSPHGodunov::compute_gradients(const Kernel &)
         for (int b = 0; b < DIM; ++b) gp[b] += weight * (p[j] - p[i]) * del[b];
     }
     if (corrected) {
+      // a neighbourhood that does not span DIM dimensions keeps eq. (15), counted
       double inverse[9];
       const bool invertible = SPHGodunov::invert_moment(moment, DIM, inverse);
       if (invertible) SPHGodunov::correct_gradient(g, inverse, DIM);
+      uncorrected += !invertible;
       if (KEEP) {
         stage_gradient_corrected_[ii] = invertible;
         std::copy(inverse, inverse + 9, &stage_gradient_inverse_[9 * static_cast<std::size_t>(ii)]);
@@ -1281,6 +1285,7 @@ void FixSPHGodunov::compute_gradients(const Kernel &)
       for (int b = 0; b < 3; ++b) pressure_gradient_[i][b] = gp[b];
   }
   if (KEEP) stage_gradient_first_[inum] = stage_gradient_index_.size();
+  if (corrected) last_uncorrected_ = uncorrected;
 }
 
 /// G of a later viscous stage from the pairs the first one kept: the sums of
@@ -1410,7 +1415,9 @@ double FixSPHGodunov::centring_timestep() const
    get a new list in the next step), [6] neighbours per atom in the list of
    the density and gradient passes, [7] pairs per atom in the list of the
    pair styles (each pair once): LAMMPS's lists with lists cutoff, the
-   trimmed ones with lists support
+   trimmed ones with lists support, [8] atoms whose velocity gradient kept
+   eq. (15) in the last gradient pass (gradient corrected: neighbours that
+   do not span d dimensions, sph_gradient_correction.h)
 ------------------------------------------------------------------------- */
 
 double FixSPHGodunov::compute_vector(int n)
@@ -1439,10 +1446,10 @@ double FixSPHGodunov::compute_vector(int n)
     MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, world);
     return global[2] > 0.0 ? global[n - 5] / global[2] : 0.0;
   }
-  if (n == 3 || n == 4) {
+  if (n == 3 || n == 4 || n == 7) {
     bigint total = 0;
-    MPI_Allreduce(n == 3 ? &last_capped_ : &last_outgrown_, &total, 1, MPI_LMP_BIGINT, MPI_SUM,
-                  world);
+    MPI_Allreduce(n == 3 ? &last_capped_ : n == 4 ? &last_outgrown_ : &last_uncorrected_, &total,
+                  1, MPI_LMP_BIGINT, MPI_SUM, world);
     return static_cast<double>(total);
   }
   int most = 0;

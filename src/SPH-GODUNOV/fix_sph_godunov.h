@@ -342,6 +342,7 @@ class FixSPHGodunov : public Fix {
   bigint last_capped_;           // atoms held at the largest h in the last step (local)
   bigint last_outgrown_;         // atoms held at the reach of their list in the last step
   bigint last_near_reach_;       // atoms whose support came within margin/2 of their reach
+  bigint last_uncorrected_;      // gradient corrected: atoms left with eq. (15), last pass
   double centring_dt_;           // 0 until the integrator plans or takes a step
   // per-atom neighbour buffers of the kernel sums (squared distances, masses, kernel values)
   std::vector<double> work_rsq_, work_mass_, work_kernel_;

@@ -109,6 +109,34 @@ static void gradient_correction_tests()
   const double singular[9] = {1.0, 2.0, 0.0, 2.0, 4.0, 0.0, 0.0, 0.0, 0.0};
   check(!invert_moment(singular, 2, inv) && inv[0] == 1.0 && inv[1] == 0.0,
         "a singular moment leaves the gradient as it is", inv[0], 1.0);
+  // the conditioning det M / (tr M / d)^d of lattice neighbourhoods (h = dx = 1): 1 inside,
+  // 0.91 on two rows, the limit's order where a single row is displaced by eps (the inverse's
+  // amplification (h/eps)^2), 0 for a row
+  auto lattice_moment = [](int rows, double eps, double moment[9]) {
+    for (int k = 0; k < 9; ++k) moment[k] = 0.0;
+    for (int a = -6; a <= 6; ++a)
+      for (int b = (rows > 0 ? 0 : -6); b <= (rows > 0 ? rows - 1 : 6); ++b) {
+        const double del[2] = {-double(a), -(double(b) + (a % 2 ? eps : 0.0))};
+        const double rsq = del[0] * del[0] + del[1] * del[1];
+        if (rsq == 0.0) continue;
+        const double f = GaussianKernel<2>::gradient_factor(rsq, 1.0);
+        for (int c = 0; c < 2; ++c)
+          for (int e = 0; e < 2; ++e) moment[3 * c + e] -= f * del[c] * del[e];
+      }
+  };
+  double lattice[9];
+  lattice_moment(0, 0.0, lattice);
+  check_below("an even neighbourhood's conditioning is 1", moment_conditioning(lattice, 2) - 1.0,
+              1e-14);
+  lattice_moment(2, 0.0, lattice);
+  check(moment_conditioning(lattice, 2) > 0.9 && invert_moment(lattice, 2, inv),
+        "two rows invert", moment_conditioning(lattice, 2), 0.9);
+  lattice_moment(1, 0.0, lattice);
+  check(moment_conditioning(lattice, 2) == 0.0 && !invert_moment(lattice, 2, inv),
+        "a row is singular", moment_conditioning(lattice, 2), 0.0);
+  lattice_moment(1, 0.05, lattice);
+  check(moment_conditioning(lattice, 2) < 1e-2 && !invert_moment(lattice, 2, inv),
+        "a displaced row is left uncorrected", moment_conditioning(lattice, 2), 1e-2);
   // 12 neighbours at random offsets about x_i = 0 in 2d, the Gaussian's gradient at h = 1,
   // a linear field v = A x: the SPH gradient is A M (measured 0.25 off), the corrected one A
   // (measured 2.2e-16)
