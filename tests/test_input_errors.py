@@ -66,7 +66,7 @@ ERRORS = [
      "eta 0.5 is too small for the gaussian kernel in 2d: it must be > 0.5656"),
     ("box", "fix s all sph/godunov cutoff 0.1 kernel spline eta 0.6",
      "eta 0.6 is too small for the spline kernel in 2d: it must be > 0.6743"),
-    ("box", "fix s all sph/godunov cutoff 0.1 htol 0.5", "htol must be in (0, 0.1), not 0.5"),
+    ("box", "fix s all sph/godunov cutoff 0.1 htol 0.5", "htol must be in [1e-14, 0.1), not 0.5"),
     ("box", "fix s all sph/godunov cutoff 0.1 hiter 0", "hiter must be >= 1, not 0"),
     ("box", "fix s all sph/godunov cutoff 0.1 hfixed 0", "hfixed must be > 0, not 0"),
     ("box", "fix s all sph/godunov cutoff 0.1 hfixed 0.03",
@@ -218,6 +218,34 @@ ERRORS = [
 
     ("hub", "neighbor 0.01 multi\nneigh_modify collection/interval 2 0.1 0.5\n" + VISCOUS + "run 0",
      "neigh_modify collection/interval sorts the atoms by their radius, which only lists support"),
+    # ---- host settings the SPH passes cannot honour (sph_host_settings.cpp) -----------
+    # before: a segfault in CommBrick::reverse_comm from Respa::setup
+    ("hub", VISCOUS + "run_style respa 2 2\nrun 1", "does not support run_style respa"),
+    # before: the density of the excluded pairs' atoms 0.763 to 1.004 where the lattice has 1.00027
+    ("hub", VISCOUS + "neigh_modify exclude type 1 1\nrun 0", "neigh_modify exclude removes pairs"),
+    ("hub", VISCOUS + "group left id <= 32\nneigh_modify exclude group left all\nrun 0",
+     "neigh_modify exclude removes pairs"),
+    ("bonded", "create_bonds single/bond 1 1 2\nbond_style zero\nbond_coeff 1\ncomm_modify vel yes\n"
+               "fix sph all sph/godunov cutoff 0.5\n" + VISCOUS + "run 0",
+     "special_bonds lj/coul 0 for 1-2 neighbours removes bonded pairs"),
+    # before: the density 3% off between builds
+    ("hub", VISCOUS + "neigh_modify every 100 check no\nrun 0",
+     "neigh_modify every 100 check no builds the lists every 100 steps"),
+    ("two types", "comm_modify vel yes\ncreate_atoms 1 single 0.5 0.5 0\ncreate_atoms 2 single 0.55 0.5 0\n"
+                  "mass * 1.0\npair_style hybrid/overlay sph/viscous/double-sum sph/viscous/single-sum\n"
+                  "pair_coeff 1 1 sph/viscous/double-sum 0.1\npair_coeff 2 2 sph/viscous/single-sum 0.1\n"
+                  "pair_coeff 1 2 none\nrun 0",
+     "gives the atom types 1 2 a cutoff of 0, below fix sph/godunov's 0.1"),
+    # ---- fix sph/godunov values that run but compute nothing useful -------------------
+    # before: the viscosity counted twice without a word
+    ("hub", "pair_style hybrid/overlay sph/viscous/double-sum sph/viscous/single-sum\n"
+            "pair_coeff * * sph/viscous/double-sum 0.1\npair_coeff * * sph/viscous/single-sum 0.1\nrun 0",
+     "has two viscous styles for the atom types 1 1, which would add the viscosity twice"),
+    # before: 250 passes a step (the bisection's cap), 9 times slower
+    ("box", "fix s all sph/godunov cutoff 0.1 htol 1e-16", "htol must be in [1e-14, 0.1), not 1e-16"),
+    # before: dt 0 and no forces
+    ("hub", "unfix sph\nfix sph all sph/godunov cutoff 0.6 hfixed 1e-200\n" + VISCOUS + "run 0",
+     "hfixed 1e-200 leaves every particle alone in its kernel"),
 ]
 
 

@@ -419,3 +419,20 @@ def test_a_single_row_keeps_the_uncorrected_gradient_and_decays():
     assert kept == 32
     assert np.all(np.diff(corrected) < 0.0) and corrected[-1] < 1e-2 * corrected[0]
     assert np.array_equal(corrected, symmetric)
+
+
+# inputs that run but deserve a word: (input after an 8 x 8 lattice and its hub, the warning)
+WARNINGS = [
+    (STYLES["viscous"] + "neigh_modify every 5 delay 0 check yes\nrun 2",
+     "neigh_modify every 5 delay 0 checks the atoms' motion only every 5 steps"),
+]
+
+
+@pytest.mark.parametrize("commands, warning", WARNINGS,
+                         ids=[row[1][:40] for row in WARNINGS])
+def test_questionable_input_is_warned_about(tmp_path, commands, warning):
+    path = tmp_path / "in.warn"
+    path.write_text(lattice_commands(8) + commands + "\n")
+    result = run_lmp(["-in", str(path), "-log", "none", "-nocite"], cwd=str(tmp_path))
+    assert result.returncode == 0, result.stdout[-2000:]
+    assert warning in result.stdout, result.stdout[-2000:]

@@ -15,6 +15,7 @@
 #include "neighbor.h"
 #include "pair.h"
 #include "sph_gradient_correction.h"
+#include "sph_host_settings.h"
 #include "update.h"
 
 #include <algorithm>
@@ -105,8 +106,11 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
       mutual_factor_ = utils::logical(FLERR, value, false, lmp) ? std::sqrt(2.0) : 1.0;
     } else if (key == "htol") {
       htol_ = utils::numeric(FLERR, value, false, lmp);
-      if (htol_ <= 0.0 || htol_ >= 0.1)
-        error->all(FLERR, "Fix sph/godunov htol must be in (0, 0.1), not {}", value);
+      // measured on a sheared lattice: 18 passes at most at 1e-15, 250 (the bisection's cap,
+      // every step) at 1e-16, below the round-off of h itself
+      if (htol_ < 1.0e-14 || htol_ >= 0.1)
+        error->all(FLERR, "Fix sph/godunov htol must be in [1e-14, 0.1), not {}: below 1e-14 "
+                   "the smoothing-length iteration cannot meet it in double precision", value);
     } else if (key == "hiter") {
       hiter_max_ = utils::inumeric(FLERR, value, false, lmp);
       if (hiter_max_ < 1) error->all(FLERR, "Fix sph/godunov hiter must be >= 1, not {}", value);
@@ -322,6 +326,7 @@ void FixSPHGodunov::init()
   if (!comm->ghost_velocity)
     error->all(FLERR, "Fix sph/godunov requires ghost velocities: use comm_modify vel yes");
   if (!force->pair) error->all(FLERR, "Fix sph/godunov requires a pair style of SPH-GODUNOV");
+  SPHGodunov::check_host_settings(lmp, cutoff_);
   check_fixed_h_ = fixed_h_ > 0.0;
   collect_requests();    // the SPH styles' cutoff is this fix's, so the pair cutoff covers it
   // the SPH pair styles size atoms by radius for neighbor multi (Pair::finitecutflag), a
@@ -397,6 +402,17 @@ void FixSPHGodunov::collect_requests()
                      "limits; use fix sph/godunov/integrate", fix->id, fix->style);
     }
   }
+  // two viscous styles on one type pair (hybrid/overlay) would add the viscosity twice
+  for (std::size_t a = 0; a < viscous_styles_.size(); ++a)
+    for (std::size_t b = a + 1; b < viscous_styles_.size(); ++b)
+      for (int i = 1; i <= atom->ntypes; ++i)
+        for (int j = i; j <= atom->ntypes; ++j)
+          if (dynamic_cast<Client *>(viscous_styles_[a])->acts_on(i, j) &&
+              dynamic_cast<Client *>(viscous_styles_[b])->acts_on(i, j))
+            error->all(FLERR, "Fix sph/godunov: pair style {} has two viscous styles for the "
+                       "atom types {} {}, which would add the viscosity twice; give each type "
+                       "pair one viscous style (pair_coeff ... NULL types, or one style alone)",
+                       force->pair_style, i, j);
   viscous_substeps_ = planner_ && planner_->substeps_viscosity();
   if (viscous_substeps_ && viscous_styles_.empty())
     error->all(FLERR, "Fix sph/godunov/integrate rkl2 substeps the viscous forces, but pair style "
@@ -1060,11 +1076,22 @@ template <class Kernel> void FixSPHGodunov::warn_if_fixed_h_is_small(const Kerne
   const int dim = domain->dimension;
   const double *rho = density();
   double least = std::numeric_limits<double>::infinity();
+  double counts[2] = {0.0, 0.0}, global_counts[2];    // fluid atoms, those without a neighbour
   for (int i = 0; i < atom->nlocal; ++i)
-    if (!(atom->mask[i] & frozen_groupbit_))
+    if (!(atom->mask[i] & frozen_groupbit_)) {
       least = std::min(least, fixed_h_ / std::pow(particle_mass(i) / rho[i], 1.0 / dim));
+      counts[0] += 1.0;
+      counts[1] += density_sum_[i] == 0.0;
+    }
   double global = least;
   MPI_Allreduce(&least, &global, 1, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(counts, global_counts, 2, MPI_DOUBLE, MPI_SUM, world);
+  // no particle with a neighbour inside its support: no SPH force acts, and h^2/nu -> 0 stops
+  // the integrator (before: hfixed 1e-200 ran with dt = 0)
+  if (global_counts[0] > 0.0 && global_counts[1] == global_counts[0])
+    error->all(FLERR, "Fix sph/godunov hfixed {} leaves every particle alone in its kernel: no "
+               "neighbour is inside the support {} of any of them; use hfixed of at least the "
+               "spacing", fixed_h_, fixed_h_ * Kernel::support);
   const double limit = 1.4 * std::pow(kernel.value(0.0, 1.0), 1.0 / dim);
   if (global < limit && comm->me == 0)
     error->warning(FLERR, "Fix sph/godunov hfixed {} is {:.3f} times the spacing (m/rho)^(1/d) "

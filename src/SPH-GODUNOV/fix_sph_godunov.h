@@ -56,6 +56,9 @@ class FixSPHGodunov : public Fix {
     /// stops with an error if the pair style will skip pairs it must see (asked after the
     /// pair styles' init, so that a hybrid has handed out its type pairs)
     virtual void check_type_pairs() const {}
+    /// true if the style computes the pairs of atom types i and j (in a hybrid: those that
+    /// pair_coeff gave it)
+    virtual bool acts_on(int i, int j) const = 0;
     /// true for a viscous style: its forces depend on v at fixed x and rho, so an integrator
     /// may evaluate them in stages of its own (fix sph/godunov/integrate rkl2)
     virtual bool viscous() const { return false; }

@@ -367,6 +367,10 @@ void FixSPHGodunovIntegrate::set_timestep()
     }
   }
   const double dt = planned_step(scales);
+  if (!(dt > 0.0) || !std::isfinite(dt))
+    error->all(FLERR, "Fix sph/godunov/integrate: the step from the stability limits is {} at step "
+               "{} (viscous {}, signal {}, fixes {}); a smoothing length or a speed of 0 or "
+               "inf in the state", dt, update->ntimestep, dt_viscous_, dt_signal_, dt_effects_);
   if (dt == update->dt) return;
 
   update->update_time();

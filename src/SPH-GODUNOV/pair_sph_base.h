@@ -31,6 +31,10 @@ class PairSPHBase : public Pair, public FixSPHGodunov::Client {
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
   void check_type_pairs() const override;
+  bool acts_on(int i, int j) const override
+  {
+    return initialised_pairs_[std::min(i, j) * (atom->ntypes + 1) + std::max(i, j)] != 0;
+  }
 
  protected:
   std::string style_;        // the style name, for messages
