@@ -425,6 +425,9 @@ def test_a_single_row_keeps_the_uncorrected_gradient_and_decays():
 WARNINGS = [
     (STYLES["viscous"] + "neigh_modify every 5 delay 0 check yes\nrun 2",
      "neigh_modify every 5 delay 0 checks the atoms' motion only every 5 steps"),
+    (STYLES["godunov"] + "set group all d_u 2.5\nfix int all sph/godunov/integrate\nrun 2\n"
+     "create_atoms 1 single 0.51 0.49 0 units box\nrun 2",
+     "1 of the 1 atoms created since the last run start with internal energy d_u = 0"),
 ]
 
 
@@ -436,3 +439,28 @@ def test_questionable_input_is_warned_about(tmp_path, commands, warning):
     result = run_lmp(["-in", str(path), "-log", "none", "-nocite"], cwd=str(tmp_path))
     assert result.returncode == 0, result.stdout[-2000:]
     assert warning in result.stdout, result.stdout[-2000:]
+
+
+def test_created_atoms_start_without_a_state():
+    # An atom made by create_atoms after a run takes the slot of an old ghost; before, it kept
+    # that ghost's d_rho, d_u and d_h (the issue's d_rho 6.17 where its neighbourhood gives 56).
+    # Now it has none until the next density pass, which gives it the density of an atom
+    # created before the first run: measured 1.4666558949952 both, to 4e-16
+    def created_after(runs):
+        lmp = fresh()
+        lmp.commands_string(lattice_commands(16) + "set group all d_u 2.5\n" + STYLES["godunov"] +
+                            "fix int all sph/godunov/integrate\n" + "run 10\n" * runs +
+                            "create_atoms 1 single 0.51 0.49 0 units box\n")
+        new = int(np.flatnonzero(lmp.numpy.extract_atom("id")[:lmp.extract_global("nlocal")] ==
+                                 257)[0])
+        state = [lmp.numpy.extract_atom(name)[new] for name in ("d_rho", "d_u", "d_h")]
+        lmp.commands_string("set atom 257 d_u 2.5\nrun 0")
+        summed = per_atom(lmp, "d_rho")[-1], per_atom(lmp, "d_h")[-1]
+        lmp.close()
+        return state, summed
+
+    state, summed = created_after(1)
+    _, reference = created_after(0)
+    assert state == [0.0, 0.0, 0.0]
+    assert summed[0] > 1.4 and abs(summed[0] - reference[0]) < 2e-15
+    assert abs(summed[1] - reference[1]) < 1e-15

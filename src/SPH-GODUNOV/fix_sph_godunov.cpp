@@ -79,7 +79,7 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     half_request_(nullptr), viscous_scale_local_(0.0),
     signal_scale_local_(0.0), last_iterations_(0), last_passes_(0), last_iterated_(0),
     last_capped_(0), last_outgrown_(0), last_near_reach_(0), last_uncorrected_(0),
-    centring_dt_(0.0)
+    created_atoms_(0), centring_dt_(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sph_godunov);
   if (igroup != 0) error->all(FLERR, "Fix sph/godunov must use group all, not {}", arg[1]);
@@ -183,6 +183,7 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
   peratom_freq = 1;
   comm_forward = GRADIENT_COMPONENTS + 6;
   comm_reverse = 7;    // SPH force and de/dt of ghost atoms, and v with fix deform remap v
+  create_attribute = 1;    // atoms made by create_atoms start without a state (set_arrays)
   dynamic_group_allow = 0;
 }
 
@@ -604,6 +605,37 @@ void FixSPHGodunov::request_rebuild_if_outgrown()
 }
 
 /* ----------------------------------------------------------------------
+   an atom made while this fix exists (create_atoms, fix deposit) takes the
+   slot of an old ghost, whose d_rho, d_u, d_h it would inherit: it starts
+   with none instead, its density and h from the next summation (a block's
+   density from the set command), its u from the set command or 0
+------------------------------------------------------------------------- */
+
+void FixSPHGodunov::set_arrays(int i)
+{
+  density()[i] = internal_energy()[i] = smoothing_length()[i] = 0.0;
+  ++created_atoms_;
+}
+
+/// at the start of a run: the atoms created since the last one that still have u = 0 where an
+/// equation of state reads u (an ideal gas without pressure)
+void FixSPHGodunov::warn_of_created_atoms()
+{
+  bigint created = 0;
+  MPI_Allreduce(&created_atoms_, &created, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  created_atoms_ = 0;
+  if (created == 0 || !pressure_source_ || !pressure_source_->uses_internal_energy()) return;
+  const double *u = internal_energy(), *h = smoothing_length();
+  bigint cold = 0, total = 0;
+  for (int i = 0; i < atom->nlocal; ++i) cold += h[i] == 0.0 && u[i] == 0.0;
+  MPI_Allreduce(&cold, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (total > 0 && comm->me == 0)
+    error->warning(FLERR, "Fix sph/godunov: {} of the {} atoms created since the last run start "
+                   "with internal energy d_u = 0, no pressure in an ideal gas; give them theirs "
+                   "with the set command (set group NAME d_u value)", total, created);
+}
+
+/* ----------------------------------------------------------------------
    the first force evaluation of a run; with time-centred states, the step
    they look ahead with is the integrator's: the length of its last step,
    or, before it took one, the step it plans from a dry force evaluation
@@ -611,6 +643,7 @@ void FixSPHGodunov::request_rebuild_if_outgrown()
 
 void FixSPHGodunov::setup_pre_force(int vflag)
 {
+  warn_of_created_atoms();
   pre_force(vflag);
   if (time_centring_requested_ && planner_) plan_first_step();
 }

@@ -135,6 +135,7 @@ class FixSPHGodunov : public Fix {
   void pre_force(int) override;
   void setup_pre_reverse(int, int) override;
   void pre_reverse(int, int) override;
+  void set_arrays(int) override;
   double compute_vector(int) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
@@ -346,6 +347,7 @@ class FixSPHGodunov : public Fix {
   bigint last_outgrown_;         // atoms held at the reach of their list in the last step
   bigint last_near_reach_;       // atoms whose support came within margin/2 of their reach
   bigint last_uncorrected_;      // gradient corrected: atoms left with eq. (15), last pass
+  bigint created_atoms_;         // atoms created on this rank since the last run
   double centring_dt_;           // 0 until the integrator plans or takes a step
   // per-atom neighbour buffers of the kernel sums (squared distances, masses, kernel values)
   std::vector<double> work_rsq_, work_mass_, work_kernel_;
@@ -355,6 +357,7 @@ class FixSPHGodunov : public Fix {
   std::vector<int> work_index_;
 
   void collect_requests();
+  void warn_of_created_atoms();
   void grow_work_arrays();
   void reserve_work(int neighbours);    // the per-atom neighbour buffers
   void check_kept_density(int i) const;    // an atom that keeps its density has a valid one
