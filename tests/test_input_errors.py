@@ -173,6 +173,9 @@ ERRORS = [
      "fix w (sph/godunov/block) is defined before it and would move its blocks before the viscous stages"),
     ("hub", "fix w all sph/godunov/block vx 0.0 wall sticky",
      "Fix sph/godunov/block wall must be prescribed or noslip, not sticky"),
+    # before: the step 3 to 10 times the integrator's CFL limit
+    ("hub", GODUNOV + "fix int all sph/godunov/integrate\nfix dt all dt/reset 1 NULL NULL 0.01\nrun 0",
+     "fix dt (dt/reset) would set another"),
     ("hub", "fix int all sph/godunov/integrate external leapfrog",
      "external must be verlet or euler, not leapfrog"),
     ("hub", VISCOUS + "fix int all sph/godunov/integrate\nfix wall all sph/godunov/block vx 0.0\n"

@@ -104,10 +104,13 @@ def test_two_layers_refuse_an_odd_resolution(tmp_path):
 
 # Given the counter-moving plates of Fig. 3 at Re = 100 (nu = 1e-3), viscosity only, with the
 # single sum at n = 16, the flow stays laminar to 0.5 t_nu: v_y stays exactly 0 (the pair force
-# lies along v_i - v_j) and the rms error against eq. (33) is (measured, units of v0) 2.755e-3
-# at 0.07, 6.69e-5 at 0.2 and 1.15e-5 at 0.5 t_nu; thresholds 2-4% above. (The double sum
-# stops at 0.11 t_nu here: docs/validation.md.)
-HIGH_RE_THRESHOLDS = {0.07: 2.81e-3, 0.2: 6.9e-5, 0.5: 1.2e-5}
+# lies along v_i - v_j) and the rms error against eq. (33) is (measured, units of v0) 3.22e-3
+# at 0.07, 7.71e-5 at 0.2 and 1.152e-5 at 0.5 t_nu; thresholds 2-4% above. The step is the
+# relative-speed limit's (0.3 h/|v_i - v_j|, about 0.2 against the viscous 0.49, whose blocks
+# moved 0.8 dx a step: 2.76e-3 at 0.07, a time error that cancelled part of the spatial one;
+# the error at 0.07 converges to 3.65e-3 as dt -> 0). (The double sum stops at 0.11 t_nu
+# here: docs/validation.md.)
+HIGH_RE_THRESHOLDS = {0.07: 3.3e-3, 0.2: 7.9e-5, 0.5: 1.2e-5}
 
 
 def test_high_re_single_sum_stays_laminar(tmp_path):

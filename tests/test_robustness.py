@@ -5,6 +5,7 @@ too narrow, a hub without SPH pair styles or an integrator that is not ours, the
 timestep, restarts under another ID, external forces and the internal energy."""
 
 import os
+import re
 import subprocess
 import sys
 
@@ -464,3 +465,52 @@ def test_created_atoms_start_without_a_state():
     assert state == [0.0, 0.0, 0.0]
     assert summed[0] > 1.4 and abs(summed[0] - reference[0]) < 2e-15
     assert abs(summed[1] - reference[1]) < 1e-15
+
+
+def test_a_nearly_inviscid_viscous_run_limits_its_step_by_the_relative_speed(tmp_path):
+    # The Couette flow at nu = 1e-6 with viscosity only, n = 16, from t0 = t_nu/200 for 50 time
+    # units: the viscous limit 0.125 h^2/nu is 488, where the top block moved 49 h a step and
+    # the run lost atoms. The relative-speed limit 0.3 min h_ij/|v_i - v_j| sets the step
+    # instead: measured 0.1223, the blocks' extrapolated profile moving at up to 0.153 against
+    # their neighbours, so no two neighbours move more than 0.3 h against each other in a step
+    lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite", "-var", "n", "16",
+                          "-var", "nu", "1e-6", "-var", "tend", "0.00505", "-var", "tout",
+                          "0.00505", "-var", "out", str(tmp_path)])
+    lmp.file(os.path.join(EXAMPLES, "couette", "in.couette"))
+    dt, viscous, relative = (lmp.extract_fix("integrate", 0, 1, k) for k in (0, 1, 7))
+    steps = lmp.get_thermo("step")
+    lmp.close()
+    assert viscous > 400.0 and steps > 300
+    assert relative < 0.13 and dt <= relative
+
+
+def test_the_integrator_keeps_its_step_through_timestep_and_run_pre_no():
+    # After a run the next step is planned (the CFL limit of the sine shear, measured 1.45e-2 at
+    # n = 8); `timestep 0.1` and `run 1 pre no` took one step of 0.1, 7 times the limit. The
+    # timestep command is undone with a warning and the step is the planned one
+    lmp = fresh()
+    lmp.commands_string(lattice_commands(8) + SHEAR + STYLES["godunov"] +
+                        "fix int all sph/godunov/integrate\nrun 10")
+    planned, time = lmp.extract_fix("int", 0, 1, 0), lmp.get_thermo("time")
+    lmp.commands_string("timestep 0.1\nrun 1 pre no")
+    assert planned < 0.02
+    assert abs(lmp.get_thermo("time") - time - planned) < 1e-15
+    lmp.close()
+
+
+def test_the_timestep_printed_at_a_run_start_is_the_one_taken(tmp_path):
+    # in.couette runs one segment per output time, each with a new `fix integrate ... until`;
+    # the log's "Time step" of the second segment was the first's last, shortened step
+    # (1.35e-05 against the Dt column's 5.0e-4). Now every segment after the first prints the
+    # step it takes, and the first says why its step is not the input's
+    result = run_lmp(["-in", "in.couette", "-log", "none", "-nocite", "-var", "n", "16", "-var",
+                      "tend", "0.03", "-var", "tout", "0.01", "0.03", "-var", "out", str(tmp_path)],
+                     cwd=os.path.join(EXAMPLES, "couette"))
+    assert result.returncode == 0, result.stdout[-2000:]
+    printed = [float(v) for v in re.findall(r"Time step\s+:\s+(\S+)", result.stdout)]
+    number = r"[-+]?\d[\d.eE+-]*"
+    taken = [float(v) for v in re.findall(rf"^\s+\d+\s+{number}\s+{number}\s+({number})\s",
+                                          result.stdout, re.M)]
+    assert len(printed) == 2 and abs(printed[1] / taken[1] - 1.0) < 1e-7    # thermo: 8 digits
+    assert "the first step is 0.00488149 from the stability limits (viscous 0.00488149" in \
+        result.stdout

@@ -76,8 +76,9 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     nmax_density_gradient_(0), nmax_pressure_gradient_(0), nmax_hydro_(0),
     nmax_specific_volume_(0),
     comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), half_list_(nullptr),
-    half_request_(nullptr), viscous_scale_local_(0.0),
-    signal_scale_local_(0.0), last_iterations_(0), last_passes_(0), last_iterated_(0),
+    half_request_(nullptr), viscous_scale_local_(std::numeric_limits<double>::infinity()),
+    signal_scale_local_(std::numeric_limits<double>::infinity()),
+    relative_scale_local_(std::numeric_limits<double>::infinity()), last_iterations_(0), last_passes_(0), last_iterated_(0),
     last_capped_(0), last_outgrown_(0), last_near_reach_(0), last_uncorrected_(0),
     created_atoms_(0), centring_dt_(0.0)
 {
@@ -727,6 +728,7 @@ void FixSPHGodunov::clear_pair_outputs()
   }
   viscous_scale_local_ = std::numeric_limits<double>::infinity();
   signal_scale_local_ = std::numeric_limits<double>::infinity();
+  relative_scale_local_ = std::numeric_limits<double>::infinity();
 }
 
 /* ----------------------------------------------------------------------
@@ -1451,14 +1453,19 @@ void FixSPHGodunov::report_signal_timescale(double h_over_vsig)
   signal_scale_local_ = std::min(signal_scale_local_, h_over_vsig);
 }
 
+void FixSPHGodunov::report_relative_speed_timescale(double h_over_dv)
+{
+  relative_scale_local_ = std::min(relative_scale_local_, h_over_dv);
+}
+
 FixSPHGodunov::StabilityScales FixSPHGodunov::stability_scales() const
 {
-  double local[3] = {viscous_scale_local_, signal_scale_local_,
-                     std::numeric_limits<double>::infinity()};
+  double local[4] = {viscous_scale_local_, signal_scale_local_,
+                     std::numeric_limits<double>::infinity(), relative_scale_local_};
   for (StepLimiter *limiter : limiters_) local[2] = std::min(local[2], limiter->local_step_limit());
-  double global[3];
-  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MIN, world);
-  return {global[0], global[1], global[2]};
+  double global[4];
+  MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_MIN, world);
+  return {global[0], global[1], global[2], global[3]};
 }
 
 double FixSPHGodunov::centring_timestep() const

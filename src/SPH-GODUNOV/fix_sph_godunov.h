@@ -104,6 +104,7 @@ class FixSPHGodunov : public Fix {
     double viscous;    // min h^2/nu of the viscous pair styles
     double signal;     // min h/v_sig of the hydrodynamic ones
     double effects;    // min of the StepLimiter fixes' limits (already a time)
+    double relative;   // min h_ij/|v_i - v_j| over the pairs of every style
   };
 
   /// the integrator, as the hub sees it: the step that time-centred states look ahead with
@@ -177,6 +178,8 @@ class FixSPHGodunov : public Fix {
   };
   ParticleMasses particle_masses() const { return {atom->rmass, atom->mass, atom->type}; }
   /// false when an isothermal equation of state makes u meaningless: the integrator keeps it
+  /// true when a hydrodynamic pair style gives the equation of state (and its signal speed)
+  bool hydrodynamic() const { return pressure_source_ != nullptr; }
   bool evolves_internal_energy() const
   {
     return !pressure_source_ || pressure_source_->uses_internal_energy();
@@ -240,6 +243,8 @@ class FixSPHGodunov : public Fix {
   /// the pair styles report their stability scales while they compute (min h^2/nu, min h/v_sig)
   void report_viscous_timescale(double h2_over_nu);
   void report_signal_timescale(double h_over_vsig);
+  /// min h_ij/|v_i - v_j| over a style's pairs (sph_relative_speed.h)
+  void report_relative_speed_timescale(double h_over_dv);
   /// global minima of the scales reported during the last force evaluation, and of the
   /// StepLimiter fixes' limits at the current positions (one allreduce)
   StabilityScales stability_scales() const;
@@ -340,7 +345,7 @@ class FixSPHGodunov : public Fix {
   std::vector<double> reach_;      // list_reach of owned and ghost atoms while trimming
   std::vector<double> pair_rsq_;   // squared distance of each pair of LAMMPS's list, trimming
 
-  double viscous_scale_local_, signal_scale_local_;
+  double viscous_scale_local_, signal_scale_local_, relative_scale_local_;
   int last_iterations_;          // most smoothing-length passes of an atom in the last step
   bigint last_passes_, last_iterated_;    // passes and atoms iterated in the last step (local)
   bigint last_capped_;           // atoms held at the largest h in the last step (local)

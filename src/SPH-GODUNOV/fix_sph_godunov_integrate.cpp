@@ -35,8 +35,8 @@ static constexpr double VISCOUS_STABLE = 3.0;
 
 FixSPHGodunovIntegrate::FixSPHGodunovIntegrate(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), hub_(nullptr), cvisc_(0.125), ccfl_(0.3), dtmax_(NO_LIMIT), adapt_(true), until_(NO_LIMIT),
-    dt_viscous_(NO_LIMIT), dt_signal_(NO_LIMIT), dt_effects_(NO_LIMIT), verlet_external_(true),
-    last_dt_(0.0), run_start_wall_(0.0), run_start_time_(0.0), rkl2_stages_max_(0),
+    dt_viscous_(NO_LIMIT), dt_signal_(NO_LIMIT), dt_relative_(NO_LIMIT), dt_effects_(NO_LIMIT), verlet_external_(true),
+    last_dt_(0.0), planned_dt_(0.0), run_start_wall_(0.0), run_start_time_(0.0), rkl2_stages_max_(0),
     last_stages_(0)
 {
   int iarg = 3;
@@ -77,7 +77,7 @@ FixSPHGodunovIntegrate::FixSPHGodunovIntegrate(LAMMPS *lmp, int narg, char **arg
   time_integrate = 1;
   restart_global = 1;
   vector_flag = 1;
-  size_vector = 7;
+  size_vector = 8;
   global_freq = 1;
   extvector = 0;
 }
@@ -92,6 +92,12 @@ int FixSPHGodunovIntegrate::setmask()
 void FixSPHGodunovIntegrate::init()
 {
   hub_ = FixSPHGodunov::find(lmp, "Fix sph/godunov/integrate");
+  // the step is this fix's alone
+  for (Fix *fix : modify->get_fix_list())
+    if (utils::strmatch(fix->style, "^dt/reset"))
+      error->all(FLERR, "Fix sph/godunov/integrate {} sets the step from the SPH stability limits; "
+                 "fix {} ({}) would set another (measured: 3 to 10 times the CFL limit); remove "
+                 "it, and limit the step with the dtmax keyword", id, fix->id, fix->style);
   // the stages advance this fix's group alone, with every other atom's v held
   if (rkl2_stages_max_ > 0 && modify->get_fix_by_style("^sph/godunov/integrate$").size() > 1)
     error->all(FLERR, "Fix sph/godunov/integrate {} rkl2: another fix sph/godunov/integrate is "
@@ -120,12 +126,19 @@ void FixSPHGodunovIntegrate::init()
     error->all(FLERR, "Fix sph/godunov/integrate: group {} shares atoms with a fix "
                       "sph/godunov/block; block atoms must not be integrated as fluid",
                group->names[igroup]);
+  // after a force evaluation (an earlier run), the plan from its scales, so that the timestep
+  // LAMMPS prints at the run's start is the one taken
+  if (adapt_ && hub_->density_passes() > 0) {
+    const double dt = planned_step(hub_->stability_scales());
+    if (dt > 0.0 && std::isfinite(dt)) apply_timestep(dt);
+  }
 }
 
 void FixSPHGodunovIntegrate::setup(int)
 {
   run_start_wall_ = platform::walltime();
   run_start_time_ = current_time();
+  const double announced = update->dt;
   if (std::isfinite(until_) && comm->me == 0) {
     const double now = current_time();
     if (until_ < now - 1.0e-10 * std::max(std::fabs(until_), update->dt))
@@ -133,6 +146,13 @@ void FixSPHGodunovIntegrate::setup(int)
                      "the run takes no step", until_, now);
   }
   set_timestep();
+  // the first run's plan needs its first force evaluation, after LAMMPS printed its timestep
+  auto limit = [](double dt) { return std::isfinite(dt) ? fmt::format("{:.6g}", dt) : "none"; };
+  if (update->dt != announced && comm->me == 0)
+    utils::logmesg(lmp, "Fix sph/godunov/integrate {}: the first step is {:.6g} from the "
+                   "stability limits (viscous {}, signal {}, relative speed {}), not the "
+                   "timestep {} above\n", id, update->dt, limit(dt_viscous_), limit(dt_signal_),
+                   limit(dt_relative_), announced);
 }
 
 /* ----------------------------------------------------------------------
@@ -328,7 +348,8 @@ double FixSPHGodunovIntegrate::planned_step(const FixSPHGodunov::StabilityScales
     const double viscous = rkl2_stages_max_ > 0
         ? cvisc_ * scales.viscous * SPHGodunov::rkl2_step_ratio(rkl2_stages_max_)
         : cvisc_ * scales.viscous;
-    const double limit = std::min({viscous, ccfl_ * scales.signal, scales.effects, dtmax_});
+    const double limit = std::min({viscous, ccfl_ * scales.signal, ccfl_ * scales.relative,
+                                   scales.effects, dtmax_});
     if (std::isfinite(limit)) dt = limit;
   }
   if (std::isfinite(until_)) {
@@ -353,6 +374,7 @@ void FixSPHGodunovIntegrate::set_timestep()
   const FixSPHGodunov::StabilityScales scales = hub_->stability_scales();
   dt_viscous_ = cvisc_ * scales.viscous;
   dt_signal_ = ccfl_ * scales.signal;
+  dt_relative_ = ccfl_ * scales.relative;
   dt_effects_ = scales.effects;
   if (std::isfinite(until_)) {
     const double now = current_time();
@@ -369,10 +391,18 @@ void FixSPHGodunovIntegrate::set_timestep()
   const double dt = planned_step(scales);
   if (!(dt > 0.0) || !std::isfinite(dt))
     error->all(FLERR, "Fix sph/godunov/integrate: the step from the stability limits is {} at step "
-               "{} (viscous {}, signal {}, fixes {}); a smoothing length or a speed of 0 or "
-               "inf in the state", dt, update->ntimestep, dt_viscous_, dt_signal_, dt_effects_);
-  if (dt == update->dt) return;
+               "{} (viscous {}, signal {}, relative speed {}, fixes {}); a smoothing length or "
+               "a speed of 0 or inf in the state", dt, update->ntimestep, dt_viscous_, dt_signal_,
+               dt_relative_, dt_effects_);
+  apply_timestep(dt);
+}
 
+/// update->dt = dt, and every style that keeps a copy of it told (as LAMMPS's timestep does);
+/// with adapt yes it is the step this fix plans, which reset_dt keeps
+void FixSPHGodunovIntegrate::apply_timestep(double dt)
+{
+  planned_dt_ = adapt_ ? dt : 0.0;
+  if (dt == update->dt) return;
   update->update_time();
   update->dt = dt;
   update->dt_default = 0;
@@ -382,16 +412,34 @@ void FixSPHGodunovIntegrate::set_timestep()
 }
 
 /* ----------------------------------------------------------------------
+   the step is this fix's (adapt yes): a timestep command between runs is
+   undone, so that a run without setup (run N pre no) takes the step planned
+   at the end of the last one; a run with setup plans it anew anyway
+------------------------------------------------------------------------- */
+
+void FixSPHGodunovIntegrate::reset_dt()
+{
+  if (!(planned_dt_ > 0.0) || update->dt == planned_dt_) return;
+  if (comm->me == 0)
+    error->warning(FLERR, "Fix sph/godunov/integrate {} sets the step from the stability limits "
+                   "(adapt yes): the timestep {} is ignored, the next step is {} (use adapt no "
+                   "to give the step yourself)", id, update->dt, planned_dt_);
+  apply_timestep(planned_dt_);
+}
+
+/* ----------------------------------------------------------------------
    [1] dt, [2] viscous limit, [3] signal (CFL) limit (a limit with no source
    is 0), [4] wall seconds since the run began, [5] wall seconds still to go
    to the until time at the pace so far (0 without until or before a step),
    [6] the limit of the fixes that limit the step (central gravity), 0 without
-   any, [7] the viscous stages of the last step (rkl2; 0 without); the wall
-   times are rank 0's on every rank
+   any, [7] the viscous stages of the last step (rkl2; 0 without), [8] the
+   relative-speed limit ccfl min h_ij/|v_i - v_j| (0 without moving pairs); the
+   wall times are rank 0's on every rank
 ------------------------------------------------------------------------- */
 
 double FixSPHGodunovIntegrate::compute_vector(int n)
 {
+  if (n == 7) return std::isfinite(dt_relative_) ? dt_relative_ : 0.0;
   if (n == 6) return last_stages_;
   if (n == 5) return std::isfinite(dt_effects_) ? dt_effects_ : 0.0;
   if (n >= 3) {

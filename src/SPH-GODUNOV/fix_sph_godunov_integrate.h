@@ -35,6 +35,7 @@ class FixSPHGodunovIntegrate : public Fix, public FixSPHGodunov::StepPlanner {
   void final_integrate() override;
   void end_of_step() override;
   void post_run() override;
+  void reset_dt() override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
@@ -48,9 +49,10 @@ class FixSPHGodunovIntegrate : public Fix, public FixSPHGodunov::StepPlanner {
   double cvisc_, ccfl_, dtmax_;
   bool adapt_;
   double until_;                     // end time of the run, or infinity
-  double dt_viscous_, dt_signal_, dt_effects_;    // the limits of the last step
+  double dt_viscous_, dt_signal_, dt_relative_, dt_effects_;    // the limits of the last step
   bool verlet_external_;     // external verlet: the other forces kick half at each end
   double last_dt_;                   // length of the last step taken, 0 before the first
+  double planned_dt_;                // adapt yes: the step planned for the next step, 0 before
   double run_start_wall_, run_start_time_;    // wall clock and simulated time at setup
   int rkl2_stages_max_;              // rkl2 N: the most viscous stages per step, 0 explicit
   int last_stages_;                  // viscous stages of the last step
@@ -61,6 +63,7 @@ class FixSPHGodunovIntegrate : public Fix, public FixSPHGodunov::StepPlanner {
   std::vector<double> block_velocity_;    // rkl2: the blocks' v at the step's start
 
   void set_timestep();
+  void apply_timestep(double dt);
   void advance_viscous_stages(double dt, int stages);
   double current_time() const;
 };

@@ -5,6 +5,7 @@
 
 #include "fix_sph_godunov.h"
 #include "sph_kernel.h"
+#include "sph_relative_speed.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -122,7 +123,39 @@ bool PairSPHViscousBase::forces_left_to_stages()
   if (!hub_->defers_viscous_forces()) return false;
   update_kinematic_viscosities();
   report_viscous_timescale();
+  if (reports_relative_speed())
+    SPHGodunov::with_kernel(hub_->kernel(), domain->dimension,
+                            [&](auto kernel) { report_relative_speeds<decltype(kernel)>(); });
   return true;
+}
+
+/* ----------------------------------------------------------------------
+   the relative-speed scale of the pairs inside the supports, for a step whose
+   viscous forces come from the integrator's stages (the pair loops report it
+   themselves); the pairs found here are kept for the first stage (viscosity
+   alone: reports_relative_speed)
+------------------------------------------------------------------------- */
+
+template <class Kernel> void PairSPHViscousBase::report_relative_speeds()
+{
+  constexpr int DIM = Kernel::dimension;
+  double **v = atom->v;
+  const double *h = hub_->smoothing_length();
+  const double s = hub_->mutual_smoothing_factor();
+  prepare_supported_pairs<Kernel>(s, h);
+  SPHGodunov::RelativeSpeedScale relative;
+  const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
+  for (int ii = 0; ii < pairs.inum; ii++) {
+    const int i = pairs.ilist[ii];
+    const SupportedPairs supported = supported_pairs<Kernel>(ii, i, s, h);
+    for (int k = 0; k < supported.n; k++) {
+      const int j = supported.index[k];
+      double dv2 = 0.0;
+      for (int a = 0; a < DIM; a++) dv2 += (v[i][a] - v[j][a]) * (v[i][a] - v[j][a]);
+      relative.add(std::min(h[i], h[j]), dv2);
+    }
+  }
+  hub_->report_relative_speed_timescale(relative.timescale());
 }
 
 void PairSPHViscousBase::update_kinematic_viscosities()

@@ -43,6 +43,10 @@ class PairSPHViscousBase : public PairSPHBase {
   bool parse_viscosity_keyword(const std::string &key, const std::string &value);
   /// nu and eta of every owned and ghost atom; reports min h^2/nu to the hub
   void update_viscosities();
+  /// viscosity alone: no signal speed limits the step, so the viscous styles report the
+  /// relative-speed scale of their pairs (sph_relative_speed.h; with a hydrodynamic style its
+  /// signal speed, which includes the pairs' approach, limits the step instead)
+  bool reports_relative_speed() const { return !hub_->hydrodynamic(); }
   /// true when the integrator's stages compute the viscous forces (rkl2): nu is then
   /// updated and min h^2/nu reported, and the step's force evaluation does nothing more
   bool forces_left_to_stages();
@@ -74,6 +78,7 @@ class PairSPHViscousBase : public PairSPHBase {
   void grow_viscosity_arrays();
   void update_kinematic_viscosities();
   void report_viscous_timescale();
+  template <class Kernel> void report_relative_speeds();
   template <class Kernel> void smooth_dynamic_viscosity(const Kernel &);
 };
 

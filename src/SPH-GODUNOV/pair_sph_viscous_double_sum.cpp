@@ -5,6 +5,7 @@
 
 #include "fix_sph_godunov.h"
 #include "sph_kernel.h"
+#include "sph_relative_speed.h"
 #include "sph_viscous_stress.h"
 
 #include "atom.h"
@@ -134,20 +135,27 @@ void PairSPHViscousDoubleSum::compute(int eflag, int vflag)
   }
 
   // zigzag 0 (the paper's double sum) compiles without the blend, and each V^2 form on its own
+  // and a run with hydrodynamics pays nothing for the relative-speed scale
   SPHGodunov::with_kernel(hub_->kernel(), dim, [&](auto kernel) {
     using K = decltype(kernel);
     using VI = VolumeInterpolation;
-    auto with_form = [&](auto blend) {    // the two forms the double sum has
-      constexpr bool BLEND = decltype(blend)::value;
+    auto with_form = [&](auto blend, auto relative) {    // the two forms the double sum has
+      constexpr bool BLEND = decltype(blend)::value, RELATIVE = decltype(relative)::value;
       if (volume_ == VI::Point)
-        add_viscous_forces<K, BLEND, VI::Point>(kernel);
+        add_viscous_forces<K, BLEND, VI::Point, RELATIVE>(kernel);
       else
-        add_viscous_forces<K, BLEND, VI::Linear>(kernel);
+        add_viscous_forces<K, BLEND, VI::Linear, RELATIVE>(kernel);
+    };
+    auto with_blend = [&](auto blend) {
+      if (reports_relative_speed())
+        with_form(blend, std::true_type());
+      else
+        with_form(blend, std::false_type());
     };
     if (zigzag_ > 0.0)
-      with_form(std::true_type());
+      with_blend(std::true_type());
     else
-      with_form(std::false_type());
+      with_blend(std::false_type());
   });
 }
 
@@ -161,7 +169,7 @@ void PairSPHViscousDoubleSum::compute(int eflag, int vflag)
    a_i += m_j P_ij, a_j -= m_i P_ij.
 ------------------------------------------------------------------------- */
 
-template <class Kernel, bool BLEND, VolumeInterpolation VOLUME>
+template <class Kernel, bool BLEND, VolumeInterpolation VOLUME, bool RELATIVE>
 void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
 {
   constexpr int DIM = Kernel::dimension;
@@ -178,10 +186,12 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
   double **x = atom->x;
 
   prepare_supported_pairs<Kernel>(s, h);
+  SPHGodunov::RelativeSpeedScale relative;
   const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
     const double *xi = x[i];
+    const double h_i = h[i];
     // the host's sigma and v in locals: the stores to f and de/dt would otherwise make the
     // compiler load them again for every pair
     double sigma_i[STRESS_COMPONENTS], v_i[3];
@@ -209,7 +219,7 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
       const double fi = pair_fi[k], fj = pair_fj[k];
       const double *del = pair_del + DIM * k;
       const auto v2 = SPHGodunov::point_or_linear_volumes(VOLUME, vol[i], vol[j],
-                                                          pair_inv_rsq[k], h[i], h[j]);
+                                                          pair_inv_rsq[k], h_i, h[j]);
       const auto eta = pair_viscosity(i, j);
       const double ci = eta.at_i * v2.at_hi * fi;
       const double cj = eta.at_j * v2.at_hj * fj;
@@ -219,8 +229,10 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
                 : 0.0;
       const double *sigma_j = sigma_[j];
       const double mj = particle_mass(j);
-      double bracket[3], vstar_dot = 0.0;
+      double bracket[3], vstar_dot = 0.0, dv2 = 0.0;
       for (int a = 0; a < DIM; a++) {
+        const double dv = v_i[a] - v[j][a];
+        dv2 += dv * dv;
         double si = 0.0, sj = 0.0;
         for (int b = 0; b < DIM; b++) {
           si += sigma_i[3 * a + b] * del[b];
@@ -231,6 +243,7 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
           bracket[a] = double_sum_share * bracket[a] + single_sum * (v_i[a] - v[j][a]);
         vstar_dot += 0.5 * (v_i[a] + v[j][a]) * bracket[a];
       }
+      if constexpr (RELATIVE) relative.add(std::min(h_i, h[j]), dv2);
       const double mimj = mi * mj;
       for (int a = 0; a < DIM; a++) force_i[a] += mimj * bracket[a];
       energy_rate_i += mj * vstar_dot;
@@ -243,6 +256,7 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
     for (int a = 0; a < DIM; a++) f[i][a] += force_i[a];
     dedt[i] += energy_rate_i;
   }
+  if constexpr (RELATIVE) hub_->report_relative_speed_timescale(relative.timescale());
 }
 
 /* ---------------------------------------------------------------------- */

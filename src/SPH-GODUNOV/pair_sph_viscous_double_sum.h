@@ -39,8 +39,9 @@ class PairSPHViscousDoubleSum : public PairSPHViscousBase {
   int nmax_;
 
   void grow_arrays();
-  /// BLEND: zigzag > 0, the pair term blended with the single sum's
-  template <class Kernel, bool BLEND, SPHGodunov::VolumeInterpolation VOLUME>
+  /// BLEND: zigzag > 0, the pair term blended with the single sum's; RELATIVE: the pairs'
+  /// relative-speed scale reported (reports_relative_speed)
+  template <class Kernel, bool BLEND, SPHGodunov::VolumeInterpolation VOLUME, bool RELATIVE>
   void add_viscous_forces(const Kernel &);
 };
 

@@ -5,6 +5,7 @@
 
 #include "fix_sph_godunov.h"
 #include "sph_kernel.h"
+#include "sph_relative_speed.h"
 #include "sph_viscous_stress.h"
 
 #include "atom.h"
@@ -41,8 +42,12 @@ void PairSPHViscousSingleSum::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   if (forces_left_to_stages()) return;
   update_viscosities();
-  SPHGodunov::with_kernel(hub_->kernel(), domain->dimension,
-                          [&](auto kernel) { add_viscous_forces(kernel); });
+  SPHGodunov::with_kernel(hub_->kernel(), domain->dimension, [&](auto kernel) {
+    if (reports_relative_speed())
+      add_viscous_forces<decltype(kernel), true>(kernel);
+    else
+      add_viscous_forces<decltype(kernel), false>(kernel);
+  });
 }
 
 /* ----------------------------------------------------------------------
@@ -55,7 +60,8 @@ void PairSPHViscousSingleSum::compute(int eflag, int vflag)
    coefficient (eta_i + eta_j) F_ij/(rho_i rho_j) <= 0.
 ------------------------------------------------------------------------- */
 
-template <class Kernel> void PairSPHViscousSingleSum::add_viscous_forces(const Kernel &)
+template <class Kernel, bool RELATIVE>
+void PairSPHViscousSingleSum::add_viscous_forces(const Kernel &)
 {
   constexpr int DIM = Kernel::dimension;
   double **v = atom->v;
@@ -69,10 +75,11 @@ template <class Kernel> void PairSPHViscousSingleSum::add_viscous_forces(const K
   const auto particle_mass = hub_->particle_masses();
 
   prepare_supported_pairs<Kernel>(s, h);
+  SPHGodunov::RelativeSpeedScale relative;
   const FixSPHGodunov::NeighbourView pairs = neighbour_pairs();
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
-    const double mi = particle_mass(i), vol_i = vol[i];
+    const double mi = particle_mass(i), vol_i = vol[i], h_i = h[i];
     // the host's velocity in locals, which the stores to f would make the compiler load per pair
     double vi[3] = {0.0, 0.0, 0.0};
     for (int a = 0; a < DIM; a++) vi[a] = v[i][a];
@@ -83,15 +90,21 @@ template <class Kernel> void PairSPHViscousSingleSum::add_viscous_forces(const K
     const double *fi = supported.fi, *fj = supported.fj;
     for (int k = 0; k < supported.n; k++) {
       const int j = supported.index[k];
+      const double *vj = v[j];
+      double dv[3], dv2 = 0.0;
+      for (int a = 0; a < DIM; a++) {
+        dv[a] = vi[a] - vj[a];
+        dv2 += dv[a] * dv[a];
+      }
+      if constexpr (RELATIVE) relative.add(std::min(h_i, h[j]), dv2);
       const auto eta = pair_viscosity(i, j);
       const double coefficient =
           SPHGodunov::single_sum_coefficient(eta.at_i, eta.at_j, vol_i, vol[j], fi[k], fj[k]);
       if (coefficient == 0.0) continue;
       const double mj = particle_mass(j);
-      const double *vj = v[j];
       double term[3], vstar_dot = 0.0;
       for (int a = 0; a < DIM; a++) {
-        term[a] = coefficient * (vi[a] - vj[a]);
+        term[a] = coefficient * dv[a];
         vstar_dot += 0.5 * (vi[a] + vj[a]) * term[a];
       }
       const double mimj = mi * mj;
@@ -106,4 +119,5 @@ template <class Kernel> void PairSPHViscousSingleSum::add_viscous_forces(const K
     for (int a = 0; a < DIM; a++) f[i][a] += force_i[a];
     dedt[i] += energy_rate_i;
   }
+  if constexpr (RELATIVE) hub_->report_relative_speed_timescale(relative.timescale());
 }

@@ -35,7 +35,8 @@ class PairSPHViscousSingleSum : public PairSPHViscousBase {
   void read_restart_settings(FILE *fp) override { read_viscosity_settings(fp); }
 
  private:
-  template <class Kernel> void add_viscous_forces(const Kernel &);
+  /// RELATIVE: the pairs' relative-speed scale reported (reports_relative_speed)
+  template <class Kernel, bool RELATIVE> void add_viscous_forces(const Kernel &);
 };
 
 }    // namespace LAMMPS_NS

@@ -6,6 +6,7 @@
 #include "sph_gradient_correction.h"
 #include "sph_kernel.h"
 #include "sph_point_mass.h"
+#include "sph_relative_speed.h"
 #include "sph_riemann.h"
 #include "sph_riemann_batch.h"
 #include "sph_rkl2.h"
@@ -502,6 +503,21 @@ static void limiter_tests()
         "dispatch minmod", 0.0, 0.0);
 }
 
+// the relative-speed scale: min h/|dv| over the pairs that move against each other, infinite
+// without them
+static void relative_speed_tests()
+{
+  RelativeSpeedScale scale;
+  check(std::isinf(scale.timescale()), "no pair: no limit", scale.timescale(), 0.0);
+  scale.add(0.1, 0.0);
+  check(std::isinf(scale.timescale()), "pairs at rest: no limit", scale.timescale(), 0.0);
+  scale.add(1.0, 4.0);     // h 1 at speed 2: 0.5
+  scale.add(0.5, 0.25);    // h 0.5 at speed 0.5: 1
+  scale.add(0.2, 1.0);     // h 0.2 at speed 1: 0.2
+  scale.add(3.0, 1.0);
+  check_below("the least h/|dv|", scale.timescale() - 0.2, 1e-16);
+}
+
 int main()
 {
   // normalisation: the truncated Gaussian is renormalised to 1 exactly (quadrature error
@@ -692,6 +708,7 @@ int main()
 
   riemann_tests();
   limiter_tests();
+  relative_speed_tests();
   rkl2_tests();
 
   std::printf("%d passed, %d failed\n", passed, failed);
