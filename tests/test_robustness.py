@@ -514,3 +514,47 @@ def test_the_timestep_printed_at_a_run_start_is_the_one_taken(tmp_path):
     assert len(printed) == 2 and abs(printed[1] / taken[1] - 1.0) < 1e-7    # thermo: 8 digits
     assert "the first step is 0.00488149 from the stability limits (viscous 0.00488149" in \
         result.stdout
+
+
+def data_file_continuation(tmp_path, order):
+    """40 steps of GSPH (order) + double sum on a disordered sheared lattice, in one run and as
+    20 steps, write_data, and 20 more in a fresh instance that reads the data file the way
+    docs/fix_sph_godunov.rst gives; the largest differences of x, v, d_u and d_rho"""
+    styles = (f"pair_style hybrid/overlay godunov/sph order {order} sph/viscous/double-sum\n"
+              "pair_coeff * * godunov/sph 1.4\npair_coeff * * sph/viscous/double-sum 0.01\n"
+              "fix int all sph/godunov/integrate\n")
+    disorder = "displace_atoms all random 0.01 0.01 0 4471 units box\n"
+    data = tmp_path / "state.data"
+    single = fresh()
+    single.commands_string(lattice_commands(16, eta=1.2, margin=1.3) + SHEAR + disorder +
+                           styles + f"run 20\nwrite_data {data}\nrun 20")
+    reference = {name: per_atom(single, name) for name in ("x", "v", "d_u", "d_rho")}
+    single.close()
+    continued = fresh()
+    continued.commands_string(f"""
+        units lj
+        dimension 2
+        atom_style atomic
+        comm_modify vel yes
+        fix SPH_GODUNOV_STATE all property/atom d_rho d_u d_h ghost yes
+        read_data {data} fix SPH_GODUNOV_STATE NULL SPH_GODUNOV_STATE
+        neighbor {0.3 / 16} bin
+        fix sph all sph/godunov cutoff {3 * np.sqrt(2) * 1.2 / 16 * 1.3} eta 1.2
+    """ + styles + "run 20")
+    result = {name: np.abs(per_atom(continued, name) - reference[name]).max() for name in reference}
+    continued.close()
+    return result
+
+
+def test_write_data_and_read_data_continue_one_run(tmp_path):
+    # write_data keeps d_rho, d_u, d_h in the section SPH_GODUNOV_STATE (the state's fix
+    # property/atom); a new input defines that fix before read_data and names it there, then
+    # the same hub. Before, the plain read_data stopped with "Unknown identifier in data file:
+    # SPH_GODUNOV_STATE" and no page said what to write. Measured with first-order GSPH: the
+    # same to the last bit. Second order time-centres its first states with the planned step,
+    # where one run takes the last step (a data file has no step; a restart file has): 9.2e-7 in
+    # v, 1.4e-6 in d_u
+    first = data_file_continuation(tmp_path, 1)
+    assert max(first.values()) < 1e-15
+    second = data_file_continuation(tmp_path, 2)
+    assert 0.0 < second["v"] < 2e-6 and second["d_u"] < 3e-6
