@@ -144,6 +144,7 @@ void PairGodunovSPH::add_requests(FixSPHGodunov &hub)
 
 void PairGodunovSPH::compute(int eflag, int vflag)
 {
+  require_initialised();
   ev_init(eflag, vflag);
   for (double &count : counts_) count = 0.0;
   const bool energy = isothermal_cs_ == 0.0;

@@ -13,6 +13,7 @@
 #include "fix_sph_godunov.h"
 
 #include "atom.h"
+#include "error.h"
 #include "neigh_list.h"
 #include "pair.h"
 
@@ -49,6 +50,16 @@ class PairSPHBase : public Pair, public FixSPHGodunov::Client {
   std::vector<int> work_index_;
   std::vector<double> work_rsq_, work_h_, work_fi_, work_fj_, work_del_;
   bool reading_kept_pairs_ = false;    // this pair loop reads the hub's kept pairs
+
+  /// call first in compute: a pair style defined after the last run's set-up and run with
+  /// `run N pre no` was never initialised (no hub, no list), which LAMMPS does not check
+  void require_initialised() const
+  {
+    if (!hub_)
+      error->all(FLERR, "Pair style {} was defined after the last run's set-up, which run N pre "
+                 "no skips, so it has no neighbour list or fix sph/godunov: use run N (pre yes) "
+                 "after a new pair_style", style_);
+  }
 
   /// the half list of the pair terms: LAMMPS's, or the hub's trimmed one with lists support
   FixSPHGodunov::NeighbourView neighbour_pairs() const

@@ -47,6 +47,7 @@ void PairSPHStandard::settings(int narg, char **arg)
 
 void PairSPHStandard::compute(int eflag, int vflag)
 {
+  require_initialised();
   ev_init(eflag, vflag);
   SPHGodunov::with_kernel(hub_->kernel(), domain->dimension, [&](auto kernel) {
     if (isothermal_cs_ > 0.0)

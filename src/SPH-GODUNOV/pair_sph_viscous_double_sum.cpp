@@ -119,6 +119,7 @@ void PairSPHViscousDoubleSum::grow_arrays()
 
 void PairSPHViscousDoubleSum::compute(int eflag, int vflag)
 {
+  require_initialised();
   ev_init(eflag, vflag);
   if (forces_left_to_stages()) return;
   grow_arrays();

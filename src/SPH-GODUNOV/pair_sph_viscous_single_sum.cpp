@@ -39,6 +39,7 @@ void PairSPHViscousSingleSum::settings(int narg, char **arg)
 
 void PairSPHViscousSingleSum::compute(int eflag, int vflag)
 {
+  require_initialised();
   ev_init(eflag, vflag);
   if (forces_left_to_stages()) return;
   update_viscosities();
