@@ -239,6 +239,9 @@ ERRORS = [
                   "pair_coeff 1 1 sph/viscous/double-sum 0.1\npair_coeff 2 2 sph/viscous/single-sum 0.1\n"
                   "pair_coeff 1 2 none\nrun 0",
      "gives the atom types 1 2 a cutoff of 0, below fix sph/godunov's 0.1"),
+    # before: a segfault (the new style never initialised)
+    ("hub", VISCOUS + "run 0\npair_style sph/viscous/single-sum\npair_coeff * * 0.1\nrun 2 pre no",
+     "Pair style sph/viscous/single-sum was defined after the last run's set-up"),
     # ---- fix sph/godunov values that run but compute nothing useful -------------------
     # before: the viscosity counted twice without a word
     ("hub", "pair_style hybrid/overlay sph/viscous/double-sum sph/viscous/single-sum\n"
