@@ -99,6 +99,19 @@ if(NOT Eigen3_FOUND)
 endif()
 
 # ---- the plugin ----------------------------------------------------------------
+# its identity, printed when it loads: the version of pyproject.toml and the commit of the
+# sources ("-dirty" with uncommitted changes; "unknown" outside a git checkout)
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/pyproject.toml" _version_line REGEX "^version *=")
+string(REGEX MATCH "\"([^\"]+)\"" _match "${_version_line}")
+set(SPHGODUNOV_VERSION "${CMAKE_MATCH_1}")
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+                WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
+                OUTPUT_VARIABLE SPHGODUNOV_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                RESULT_VARIABLE _git_rc ERROR_QUIET)
+if(NOT _git_rc EQUAL 0 OR NOT SPHGODUNOV_COMMIT)
+  set(SPHGODUNOV_COMMIT "unknown")
+endif()
+message(STATUS "SPH-GODUNOV: version ${SPHGODUNOV_VERSION}, commit ${SPHGODUNOV_COMMIT}")
 configure_file(src/SPH-GODUNOV/sph_godunov_version.h.in
                "${CMAKE_CURRENT_BINARY_DIR}/generated/sph_godunov_version.h" @ONLY)
 file(GLOB SPHGODUNOV_SOURCES CONFIGURE_DEPENDS src/SPH-GODUNOV/*.cpp)

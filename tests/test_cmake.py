@@ -52,6 +52,21 @@ def test_plain_cmake_build_loads_into_the_wheel(tmp_path):
                             capture_output=True, text=True, timeout=600)
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
     assert "Loading plugin: SPH-GODUNOV" in result.stdout and "Loop time" in result.stdout
+    # it says which build runs: its version, commit and build folder, and the file
+    assert f"built in {build}) from {plugin}" in result.stdout, result.stdout[:2000]
+    # the wheel's lmp command loads the installed copy first (the lammps.plugins entry point):
+    # a second copy is an error (before: eight "Ignoring load" lines, and the installed copy ran)
+    wheel_lmp = os.path.join(os.path.dirname(sys.executable), "lmp")
+    second = subprocess.run([wheel_lmp, "-in", str(script), "-log", "none"], env=environment(),
+                            capture_output=True, text=True, timeout=600)
+    assert second.returncode != 0
+    assert f"would load a second copy" in second.stdout and "Ignoring load" not in second.stdout
+    # plugin clear first runs this build instead (the route of README.md)
+    script.write_text("plugin clear\n" + script.read_text())
+    cleared = subprocess.run([wheel_lmp, "-in", str(script), "-log", "none"], env=environment(),
+                             capture_output=True, text=True, timeout=600)
+    assert cleared.returncode == 0, cleared.stdout[-3000:]
+    assert f"built in {build}) from {plugin}" in cleared.stdout and "Loop time" in cleared.stdout
 
 
 @pytest.mark.skipif(shutil.which("cmake") is None, reason="needs cmake")

@@ -31,6 +31,11 @@ def test_plugin_reports_the_host_version(tmp_path):
     # the plugin folder is on LAMMPS_PLUGIN_PATH once (the entry point of the wheel's lmp takes
     # out what importing the package put there; it was loaded twice)
     assert result.stdout.count("Loaded 1 plugins") == 1, result.stdout
+    # it says which build runs, on the screen and in the log
+    identity = f"SPH-GODUNOV {metadata.version('sphgodunov')} (commit "
+    assert identity in result.stdout and f"from {sphgodunov.plugin_file()}" in result.stdout
+    logged = run_lmp(["-in", str(script), "-log", str(tmp_path / "log.list")])
+    assert logged.returncode == 0 and identity in (tmp_path / "log.list").read_text()
 
 
 def test_plugin_load_into_a_plain_lammps(tmp_path):

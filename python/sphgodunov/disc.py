@@ -6,9 +6,9 @@ isothermal gas, and a radial velocity (the viscous ring's eq. 43, the steady alp
 inflow); or added to a running LAMMPS instance through its Python interface (create_atoms).
 
 usage: python -m sphgodunov.disc ring --out ring.data [--particles 10410] [--tau 0.016]
-                                      [--nu 3e-3] [--cs 0.01] [--atom-style sphere]
+                                      [--nu 3e-3] [--cs 0.01] [--atom-style sphere|atomic]
        python -m sphgodunov.disc alpha --out disc.data [--particles 10000] [--alpha 0.1]
-                                       [--cs 0.1] [--r-in 0.2] [--atom-style sphere]
+                                       [--cs 0.1] [--r-in 0.2] [--atom-style sphere|atomic]
 """
 
 import argparse
@@ -172,8 +172,9 @@ def main(argv=None):
     parser.add_argument("--cs", type=float, default=None, help="0.01 (ring), 0.1 (alpha disc)")
     parser.add_argument("--alpha", type=float, default=0.1)
     parser.add_argument("--r-in", type=float, default=0.2, help="the alpha disc's inner edge")
-    parser.add_argument("--atom-style", choices=["atomic", "sphere"], default="atomic",
-                        help="sphere for fix sph/godunov lists support")
+    parser.add_argument("--atom-style", choices=["atomic", "sphere"], default="sphere",
+                        help="sphere (the default; what examples/ring and examples/alpha_disc "
+                             "read, for fix sph/godunov lists support) or atomic")
     args = parser.parse_args(argv)
     if args.shape == "ring":
         cs = 0.01 if args.cs is None else args.cs
@@ -184,7 +185,8 @@ def main(argv=None):
         disc = alpha_disc(args.particles or 10000, args.alpha, cs, r_in=args.r_in)
         title = f"steady alpha disc, alpha {args.alpha}, cs {cs}, r_in {args.r_in}, " \
                 f"mdot {disc['mdot']:.10g}"
-    write_data(args.out, disc, title=title, atom_style=args.atom_style)
+    write_data(args.out, disc, title=f"{title}, atom_style {args.atom_style}",
+               atom_style=args.atom_style)
     print(f"wrote {args.out}: {len(disc['x'])} particles of mass {disc['m']:.6g}, "
           f"{disc['mass_dropped']:.2e} of the mass left out"
           + (f", accretion rate {disc['mdot']:.6g}" if "mdot" in disc else ""))

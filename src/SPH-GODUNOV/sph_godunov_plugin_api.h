@@ -33,4 +33,11 @@ typedef void (*lammpsplugin_regfunc)(lammpsplugin_t *, void *);
 void lammpsplugin_init(void *lmp, void *handle, void *regfunc);
 }
 
+// the host's registry of loaded plugins (LAMMPS's plugin.h, which the wheel does not ship
+// either): the index of a registered style, or -1, and the entry at an index
+namespace LAMMPS_NS {
+int plugin_find(const char *style, const char *name);
+const lammpsplugin_t *plugin_get_info(int index);
+}    // namespace LAMMPS_NS
+
 #endif
