@@ -5,10 +5,10 @@ time, against the thin-disc equation solved from the same initial state (sphgodu
 the steady disc inside, its tapered outer edge evolving), and the mass the accretion radius
 swallowed against Mdot t. Prints the numbers of docs/disc.md.
 
-usage: python plot_alpha_disc.py [--out out] [--alpha 0.1] [--cs 0.1] [--r-in 0.2]
-                                 [--mdot MDOT] [--png alpha_disc.png]
+usage: python plot_alpha_disc.py [--out out] [--mdot MDOT] [--png alpha_disc.png]
+It reads the run that the folder's run.txt records (its snapshots, alpha, c_s and r_in).
 MDOT: the steady accretion rate that python -m sphgodunov.disc alpha printed (by default it is
-recomputed from the same parameters).
+recomputed from the run's parameters).
 """
 
 import argparse
@@ -21,6 +21,7 @@ import numpy as np
 
 from sphgodunov.disc import alpha_disc
 from sphgodunov.ring import radial_profile
+from sphgodunov.runs import read_run
 from sphgodunov.steady_disc import accretion_rate, accretion_record, score, snapshots
 from sphgodunov.thin_disc import alpha_disc_reference
 
@@ -30,12 +31,11 @@ BANDS = ((0.3, 0.5), (0.5, 0.7), (0.7, 0.9), (0.9, 1.2))    # the annuli of in.a
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default="out")
-    parser.add_argument("--alpha", type=float, default=0.1)
-    parser.add_argument("--cs", type=float, default=0.1)
-    parser.add_argument("--r-in", type=float, default=0.2)
     parser.add_argument("--mdot", type=float, default=None)
     parser.add_argument("--png", default="alpha_disc.png")
     args = parser.parse_args()
+    run = read_run(args.out)[0]
+    args.alpha, args.cs, args.r_in = float(run["alpha"]), float(run["cs"]), float(run["rin"])
     mdot = args.mdot or alpha_disc(1000, args.alpha, args.cs, r_in=args.r_in)["mdot"]
     snaps = snapshots(args.out)
     time, mass, count = accretion_record(args.out)

@@ -11,5 +11,4 @@ cd "$top/examples/alpha_disc"
   --alpha "${ALPHA:-0.1}" --cs "${CS:-0.1}" --atom-style sphere
 "$top/.venv/bin/mpirun" -np "${NP:-1}" "$top/.venv/bin/lmp" -in in.alpha_disc -log log.alpha_disc \
   -var alpha "${ALPHA:-0.1}" -var cs "${CS:-0.1}" -var data disc.data -var out out
-"$top/.venv/bin/python" plot_alpha_disc.py --out out --alpha "${ALPHA:-0.1}" --cs "${CS:-0.1}" \
-  --png alpha_disc.png
+"$top/.venv/bin/python" plot_alpha_disc.py --out out --png alpha_disc.png

@@ -10,4 +10,4 @@ bash "$top/tools/setup.sh"
 cd "$top/examples/couette"
 "$top/.venv/bin/mpirun" -np "${NP:-2}" "$top/.venv/bin/lmp" -in in.couette -log log.couette \
   -var n "${N:-50}" -var nu "${NU:-0.1}" -var tend "${TEND:-0.5}" -var out out
-"$top/.venv/bin/python" plot_couette.py --out out --nu "${NU:-0.1}" --png couette.png
+"$top/.venv/bin/python" plot_couette.py --out out --png couette.png

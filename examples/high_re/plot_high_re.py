@@ -3,14 +3,15 @@
 with eq. (33), and at the last output v_x against x and dv_x/dy against y (the dispersion
 of Fig. 4); print the rms error and the rms spread of v within each lattice row.
 
-usage: python plot_high_re.py [--out out] [--nu 1e-3] [--n 32] [--png high_re.png]
+usage: python plot_high_re.py [--out out] [--png high_re.png]
+It reads the run that the folder's run.txt records (its snapshots, nu and n).
 """
 
 import argparse
 
 import numpy as np
 
-from sphgodunov.couette import profiles
+from sphgodunov.couette import profiles, run_parameters
 from sphgodunov.planar_suite import plates, profile_figure, row_spread, velocity_gradient_xy
 from sphgodunov.plots import plt, save
 
@@ -18,20 +19,21 @@ from sphgodunov.plots import plt, save
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default="out", help="folder of the profile dumps")
-    parser.add_argument("--nu", type=float, default=1e-3)
-    parser.add_argument("--n", type=int, default=32, help="particles across the gap")
     parser.add_argument("--png", default="high_re.png")
     args = parser.parse_args()
-    exact = plates(args.nu, counter=True)
+    run = run_parameters(args.out)
+    nu, n = float(run["nu"]), int(run["n"])
+    exact = plates(nu, counter=True)
     data = profiles(args.out)
     if not data:
-        raise SystemExit(f"no profile_*.dump in {args.out}: run lmp -in in.high_re first")
+        raise SystemExit(f"{args.out}/run.txt names no snapshot: the run stopped early")
     for t, profile in data.items():
         rms = np.sqrt(np.mean((profile["vx"] - exact(profile["y"], t)) ** 2)) / 0.1
         print(f"t = {t:5.3f} t_nu: rms |v_x - eq. (33)| = {rms:.3e} v0, "
-              f"row spread {row_spread(profile, args.n):.2e} v0")
-    profile_figure([(f"counter-moving plates, Re = {0.1 / args.nu:g}", args.out, exact, (0.0, 1.0))],
-                   args.png)
+              f"row spread {row_spread(profile, n):.2e} v0")
+    profile_figure([(f"counter-moving plates, Re = {0.1 / nu:g}, {run['viscous']} viscosity"
+                     + (" and GSPH" if run["hydro"] == "yes" else "") + f", n = {n}", args.out,
+                     exact, (0.0, 1.0))], args.png)
     t, profile = list(data.items())[-1]
     fig, (left, right) = plt.subplots(1, 2, figsize=(8.5, 4.0))
     left.plot(profile["x"] % 1.0, profile["vx"], "k.", ms=1.5)

@@ -86,6 +86,17 @@ thermo_style    custom step time v_tau dt f_integrate[2] f_integrate[3] f_integr
 thermo_modify   norm no
 thermo          100
 shell           mkdir ${out}
+# the record of this run, which the plot script reads (python/sphgodunov/runs.py)
+print           """input in.ring
+data ${data}
+nu ${nu}
+cs ${cs}
+viscous ${viscous}
+order ${order}
+shock ${shock}
+rkl2 ${rkl2}
+tau0 ${tau0}
+tauend ${tauend}""" file ${out}/run.txt screen no
 
 # ---- the snapshots of Fig. 8: tau = 0.016 (the start), 0.054, 0.168 ----
 variable        tauout index 0.016 0.054 0.168
@@ -95,6 +106,7 @@ fix             integrate all sph/godunov/integrate cvisc ${cvisc} external ${ex
 run             100000000
 write_dump      all custom ${out}/ring_${tauout}.dump id x y vx vy d_rho d_h &
                 modify sort id format float %.16g
+print           "snapshot ring_${tauout}.dump" append ${out}/run.txt screen no
 next            tauout
 jump            SELF next_output
 label           done

@@ -11,4 +11,4 @@ cd "$top/examples/ring"
   --nu "${NU:-3e-3}" --atom-style sphere
 "$top/.venv/bin/mpirun" -np "${NP:-1}" "$top/.venv/bin/lmp" -in in.ring -log log.ring \
   -var nu "${NU:-3e-3}" -var data ring.data -var out out
-"$top/.venv/bin/python" plot_ring.py --out out --nu "${NU:-3e-3}" --png ring.png --map ring_map.png
+"$top/.venv/bin/python" plot_ring.py --out out --png ring.png --map ring_map.png

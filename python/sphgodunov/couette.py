@@ -1,12 +1,10 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Reading and scoring the profiles that examples/couette/in.couette writes."""
 
-import glob
-import os
-
 import numpy as np
 
 from .analytic import couette_velocity
+from .runs import read_run, snapshot_key
 
 
 def read_dump(path):
@@ -20,12 +18,15 @@ def read_dump(path):
 
 
 def profiles(folder):
-    """{t/t_nu: dump columns} of every profile_<t>.dump in folder."""
-    result = {}
-    for path in glob.glob(os.path.join(folder, "profile_*.dump")):
-        t = float(os.path.basename(path)[len("profile_"):-len(".dump")])
-        result[t] = read_dump(path)
-    return dict(sorted(result.items()))
+    """{t/t_nu: dump columns} of the profile_<t>.dump snapshots of the last run in folder (its
+    run.txt: sphgodunov.runs)."""
+    _, snapshots = read_run(folder)
+    return dict(sorted((snapshot_key(path, "profile_"), read_dump(path)) for path in snapshots))
+
+
+def run_parameters(folder):
+    """The parameters of the last run in folder, as strings by name (sphgodunov.runs)."""
+    return read_run(folder)[0]
 
 
 def l2_error(profile, t_over_tnu, nu, v0=0.1):

@@ -2,13 +2,11 @@
 """Scoring the viscous ring of examples/ring (Sec. 5, Fig. 8) against eqs. (42)-(43):
 the surface density profile, its peak, width and the effective viscosity that fits it."""
 
-import glob
-import os
-
 import numpy as np
 
 from .analytic import ring_radial_velocity, ring_surface_density
 from .couette import read_dump
+from .runs import read_run, snapshot_key
 
 
 def with_polar(snap):
@@ -19,12 +17,11 @@ def with_polar(snap):
 
 
 def snapshots(folder):
-    """{tau: dump columns} of every ring_<tau>.dump in folder, with r and v_r added."""
-    result = {}
-    for path in glob.glob(os.path.join(folder, "ring_*.dump")):
-        tau = float(os.path.basename(path)[len("ring_"):-len(".dump")])
-        result[tau] = with_polar(read_dump(path))
-    return dict(sorted(result.items()))
+    """{tau: dump columns} of the ring_<tau>.dump snapshots of the last run in folder (its
+    run.txt: sphgodunov.runs), with r and v_r added."""
+    _, paths = read_run(folder)
+    return dict(sorted((snapshot_key(path, "ring_"), with_polar(read_dump(path)))
+                       for path in paths))
 
 
 def radial_profile(r, values, width=0.01, lo=0.3, hi=2.0):

@@ -3,7 +3,6 @@
 (docs/disc.md): its surface density, the mass flux through every radius and the rate at which
 the accretion radius swallows mass, each against Mdot."""
 
-import glob
 import os
 
 import numpy as np
@@ -11,18 +10,15 @@ import numpy as np
 from .analytic import alpha_viscosity, steady_disc_surface_density
 from .couette import read_dump
 from .ring import radial_profile, with_polar
+from .runs import read_run, snapshot_key
 
 
 def snapshots(folder):
-    """{time: dump columns} of every disc_<step>.dump in folder (dump_modify time yes), with r
-    and v_r added."""
-    result = {}
-    for path in glob.glob(os.path.join(folder, "disc_*.dump")):
-        with open(path) as f:
-            lines = f.readlines()
-        time = float(lines[lines.index("ITEM: TIME\n") + 1])
-        result[time] = with_polar(read_dump(path))
-    return dict(sorted(result.items()))
+    """{time: dump columns} of the disc_<time>.dump snapshots of the last run in folder (its
+    run.txt: sphgodunov.runs), with r and v_r added."""
+    _, paths = read_run(folder)
+    return dict(sorted((snapshot_key(path, "disc_"), with_polar(read_dump(path)))
+                       for path in paths))
 
 
 def accretion_record(folder):
