@@ -558,3 +558,17 @@ def test_write_data_and_read_data_continue_one_run(tmp_path):
     assert max(first.values()) < 1e-15
     second = data_file_continuation(tmp_path, 2)
     assert 0.0 < second["v"] < 2e-6 and second["d_u"] < 3e-6
+
+
+def test_the_double_sums_clumping_is_named_when_it_stops_a_run(tmp_path):
+    # The viscosity-only double sum at Re = 100 (examples/high_re, n = 16) leaves the laminar
+    # flow and its particles clump until a smoothing length needs more than the cutoff's 2%
+    # margin; the stop said "an expanded gas, a free surface or a single layer ... raise the
+    # cutoff", where the neighbourhood is filled (measured 29 neighbours, 28 in a uniform one).
+    # It now says that the particles rearranged and what to use instead
+    result = run_lmp(["-in", "in.high_re", "-log", "none", "-nocite", "-var", "n", "16", "-var",
+                      "viscous", "double-sum", "-var", "out", str(tmp_path)],
+                     cwd=os.path.join(EXAMPLES, "high_re"))
+    assert result.returncode != 0
+    assert "though its neighbourhood is filled" in result.stdout
+    assert "the double sum's particle-scale instability does this" in result.stdout

@@ -35,3 +35,13 @@ def test_a_folder_gives_the_snapshots_of_its_last_run_alone(tmp_path):
     couette(tmp_path, 8, [0.01], name="in.couette.lammps-sph")
     assert run_parameters(str(tmp_path))["input"] == "in.couette.lammps-sph"
     assert sorted(profiles(str(tmp_path))) == [0.01]
+
+
+def test_noslip_walls_take_the_single_sum_unless_told_otherwise(tmp_path):
+    # the double sum between walls noslip is 17 times less accurate (measured 4.5e-2 against
+    # 2.6e-3 v0 at n = 32, 0.05 t_nu), so in.couette's default operator follows the walls
+    result = run_lmp(["-in", "in.couette", "-log", "none", "-nocite", "-var", "n", "8", "-var",
+                      "walls", "noslip", "-var", "tend", "0.01", "-var", "tout", "0.01", "-var",
+                      "out", str(tmp_path)], cwd=COUETTE)
+    assert result.returncode == 0, result.stdout[-2000:]
+    assert run_parameters(str(tmp_path))["viscous"] == "single-sum"

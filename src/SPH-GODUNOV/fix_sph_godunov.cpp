@@ -1237,6 +1237,20 @@ void FixSPHGodunov::stop_on_smoothing_length(int i, double h_needed, int neighbo
                "give it neighbours, or let fix sph/godunov hold it at the largest h (hcap yes)",
                atom->tag[i], neighbours, radius, inner, 0.5 * radius,
                filled, eta_, dim);
+  // a neighbourhood about as full as a uniform one: the particles around the atom rearranged
+  // (clumped, as the double sum's particle-scale instability without pressure makes them),
+  // rather than spread out; h[i] is still the last step's
+  const double previous_h = smoothing_length()[i];
+  if (neighbours >= 0.8 * filled && previous_h > 0.0)
+    error->one(FLERR, "Fix sph/godunov: smoothing length {} of atom {} needs a kernel support of "
+               "{} > cutoff {}, though its neighbourhood is filled ({} neighbours inside the "
+               "support the cutoff allows, about {:.0f} in a uniform one): the particles around "
+               "it have rearranged (its h was {} at the last step), as when they clump; in a "
+               "flow without pressure the double sum's particle-scale instability does this "
+               "(docs/validation.md): use sph/viscous/single-sum or add hydrodynamics, or give "
+               "the cutoff room to follow it (raise it to {} at least, or hcap yes)", h_needed,
+               atom->tag[i], h_needed * Kernel::support * mutual_factor_, cutoff_, neighbours,
+               filled, previous_h, h_needed * Kernel::support * mutual_factor_);
   error->one(FLERR, "Fix sph/godunov: smoothing length {} of atom {} needs a kernel support of "
              "{} > cutoff {}: it has {} neighbours inside the support the cutoff allows, where a "
              "filled neighbourhood holds about {:.0f} (eta {}, {}d); an expanded gas, a free "
