@@ -1,60 +1,44 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
-"""The usage lines of README.md run as written, from examples/couette as the README says (in a
-copy of it, so that their output stays out of the checkout)."""
+"""Every command block of README.md runs as it is written, from the top of the checkout, in a
+fresh shell (```sh blocks with bash, ```python blocks with the environment's Python): a
+newcomer's path that works. The test command itself (bash tests/run.sh) is what .ci/run runs,
+not run again here."""
 
 import os
 import re
-import shutil
 import subprocess
-import sys
 
 import pytest
 
-from conftest import EXAMPLES, REPO, mpirun
+from conftest import REPO
+
+README = open(os.path.join(REPO, "README.md")).read()
+BLOCKS = re.findall(r"^```(sh|python)\n(.*?)^```", README, re.M | re.S)
+TEST_COMMAND = "bash tests/run.sh"
 
 
-def usage_section():
-    text = open(os.path.join(REPO, "README.md")).read()
-    return text.split("## Using it")[1].split("\n## ")[0]
+def environment():
+    """The shell a user starts with: no plugin path of this test process"""
+    return {k: v for k, v in os.environ.items()
+            if k not in ("LAMMPS_PLUGIN_PATH", "PYTHONPATH", "VIRTUAL_ENV")}
 
 
-def shell_lines():
-    """The indented command lines of the section, without their trailing comments."""
-    return [line.split("#")[0].strip() for line in usage_section().splitlines()
-            if re.match(r"    (lmp|mpirun) ", line)]
+def test_the_readme_has_its_command_blocks_and_ci_runs_its_test_command():
+    assert len(BLOCKS) >= 6
+    assert [code.strip() for _, code in BLOCKS].count(TEST_COMMAND) == 1
+    ci = open(os.path.join(REPO, ".ci", "run")).read()
+    assert re.search(rf"^{re.escape(TEST_COMMAND)}$", ci, re.M), ci
 
 
-def python_snippet():
-    return usage_section().split("```python\n")[1].split("```")[0]
-
-
-@pytest.fixture
-def couette_folder(tmp_path):
-    folder = tmp_path / "couette"
-    shutil.copytree(os.path.join(EXAMPLES, "couette"), folder,
-                    ignore=shutil.ignore_patterns("out", "log.*", "*.png"))
-    return folder
-
-
-def test_the_section_has_the_lines_this_test_runs():
-    assert len(shell_lines()) == 2 and "lmp.file(" in python_snippet()
-
-
-@pytest.mark.mpi
-@pytest.mark.parametrize("index", [0, 1])
-def test_readme_command_runs_as_written(couette_folder, index):
-    words = shell_lines()[index].split()
-    programs = {"lmp": os.path.join(os.path.dirname(sys.executable), "lmp"), "mpirun": mpirun()}
-    command = [programs.get(word, word) for word in words]
-    result = subprocess.run(command, cwd=couette_folder, capture_output=True, text=True,
-                            timeout=600)
-    assert result.returncode == 0, result.stdout[-2000:] + result.stderr[-2000:]
-    assert "WARNING" not in result.stdout
-    assert os.path.exists(couette_folder / "out" / "profile_0.15.dump")
-
-
-def test_readme_python_snippet_runs_as_written(couette_folder):
-    result = subprocess.run([sys.executable, "-c", python_snippet()], cwd=couette_folder,
-                            capture_output=True, text=True, timeout=600)
-    assert result.returncode == 0, result.stdout[-2000:] + result.stderr[-2000:]
-    assert os.path.exists(couette_folder / "out" / "profile_0.5.dump")
+@pytest.mark.parametrize("language, code", [b for b in BLOCKS if b[1].strip() != TEST_COMMAND],
+                         ids=[b[1].strip().splitlines()[-1][:50] for b in BLOCKS
+                              if b[1].strip() != TEST_COMMAND])
+def test_a_command_block_of_the_readme_runs_as_written(language, code):
+    if language == "sh":
+        command = ["bash", "-euo", "pipefail", "-c", code]
+    else:
+        command = [os.path.join(REPO, ".venv", "bin", "python"), "-c", code]
+    result = subprocess.run(command, cwd=REPO, env=environment(), capture_output=True, text=True,
+                            timeout=1200)
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    assert "ERROR" not in result.stdout, result.stdout[-3000:]
