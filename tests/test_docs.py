@@ -59,7 +59,8 @@ def examples(page):
     return [p.strip() for p in "\n".join(lines).split("\n\n") if p.strip()]
 
 
-PAGES = sorted(glob.glob(os.path.join(REPO, "docs", "*.rst")))
+PAGES = sorted(p for p in glob.glob(os.path.join(REPO, "docs", "*.rst"))
+               if os.path.basename(p) != "index.rst")    # the style pages
 CASES = [(os.path.basename(p)[:-4], ex) for p in PAGES for ex in examples(p)]
 
 
@@ -95,3 +96,33 @@ def test_the_headline_is_that_of_the_studies_rows():
                            capture_output=True, text=True, check=True).stdout.strip()
     assert table.count("\n") == 6    # the header, the rule and the five problems
     assert table in open(os.path.join(REPO, "docs", "accuracy-cost.md")).read()
+
+
+def sphinx_build(source, tmp_path):
+    return subprocess.run([sys.executable, "-m", "sphinx", "-W", "--keep-going", "-q", "-b",
+                           "html", str(source), str(tmp_path / "html")], capture_output=True,
+                          text=True, timeout=600)
+
+
+def test_the_manual_builds_without_a_warning(tmp_path):
+    # docs/ as a Sphinx manual (docs/conf.py, index.rst), warnings as errors, as LAMMPS's own
+    # manual is built. It caught, when first built: a formula whose \right and \tfrac12 had been
+    # written as a carriage return and a tab, two tables with text in their margins, |a| read
+    # as a substitution
+    result = sphinx_build(os.path.join(REPO, "docs"), tmp_path)
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    assert (tmp_path / "html" / "fix_sph_godunov.html").exists()
+
+
+@pytest.mark.parametrize("formula", ["\\left(a, b\r\night)", "\\tfrac12 \\left(a + b", "{a"])
+def test_the_manual_build_fails_on_a_broken_formula(tmp_path, formula):
+    # the check of docs/conf.py on a page with one broken formula: control characters and
+    # unpaired braces or \left/\right stop the build (Sphinx itself would render them silently)
+    import shutil
+    source = tmp_path / "docs"
+    source.mkdir()
+    shutil.copy(os.path.join(REPO, "docs", "conf.py"), source)
+    (source / "index.rst").write_text("Test\n====\n\n.. math::\n\n   " + formula + "\n")
+    result = sphinx_build(source, tmp_path)
+    assert result.returncode != 0
+    assert "control character" in result.stderr or "do not pair" in result.stderr, result.stderr
