@@ -16,8 +16,8 @@ and the wall time per particle per step from LAMMPS's timing breakdown (on N ran
 it is the cost in core time).
 
 usage: python benchmarks/bench_ring_lists.py [--steps 50] [--np 1] [--only CASE ...]
-       python benchmarks/bench_ring_lists.py --write DIR    (the inputs, for farm-bench:
-       farm-bench --vs 'lmp -in DIR/in.lattice' -- lmp -in DIR/in.ring-support)
+       python benchmarks/bench_ring_lists.py --write DIR    (the inputs, for paired runs:
+       python benchmarks/paired_runs.py 'lmp -in DIR/in.ring-support' 'lmp -in DIR/in.lattice')
 Timings are noisy on a shared machine: compare ratios within one run.
 """
 

@@ -2,8 +2,8 @@
 """Study (not a test): all the error-against-wall-time studies in one command, the start-up
 Couette flow, the two layers, the sine shear, the Sod tube and the viscous ring, each printing
 its Markdown tables (rows, ratios at equal time and equal error, orders of convergence) and
-drawing its figure (error against wall time and against resolution), then the headline of
-docs/accuracy-cost.md. Running them all takes hours on this machine; --from-rows redraws every
+drawing its figure (error against wall time and against resolution; docs/studies.md), then
+the headline of docs/accuracy-cost.md. Running them all takes hours on this machine; --from-rows redraws every
 table and figure from benchmarks/results in about a minute.
 
 usage: python benchmarks/study_all.py [--from-rows] [--out DIR] [--repeat 3]

@@ -43,7 +43,7 @@ def test_noslip_walls_hold_the_fluid_at_the_wall_velocity(tmp_path):
 def test_spline_kernel_stops_at_its_lattice_error(tmp_path):
     # The cubic spline (support 2 h, h = dx) with the single sum and rkl2, rms error at 0.05
     # t_nu in v0. Measured: paper blocks 1.249e-3 at n = 16 and 1.774e-3 at n = 32 (its floor,
-    # about 2.0e-3 from n = 64 to 181: docs/accuracy-cost.md), where the Gaussian falls from
+    # about 2.0e-3 from n = 64 to 181: docs/studies.md), where the Gaussian falls from
     # 3.34e-3 to 8.08e-4; wall noslip 1.760e-3 at n = 32 (the Gaussian 2.79e-3). Thresholds
     # about 5% off the measured values
     coarse = couette_error(tmp_path / "n16", 16, "exact", kernel="spline")

@@ -3,16 +3,17 @@
 #   analytic solution at tau = 12 nu t/r0^2 = 0.016 (Sigma of eq. 42, v_r of eq. 43) in
 #   Keplerian rotation; a cold isothermal gas (c_s = 0.01, Mach 100 at r0) so that pressure
 #   does not spread it; GSPH hydrodynamics with the shear viscosity of the double sum.
-#   make the particles first (docs/disc.md):
-#     python -m sphgodunov.disc ring --out ring.data --particles 10410 --nu 3e-3 --cs 0.01 \
-#         --atom-style sphere
+#   make the particles first (docs/disc.md; atom_style sphere, the generator's default):
+#     python -m sphgodunov.disc ring --out ring.data --particles 10410 --nu 3e-3 --cs 0.01
 #   usage: lmp -in in.ring [-var nu 3e-3] [-var data ring.data] [-var out out]
 #          [-var viscous double-sum|single-sum|none] [-var hcap 0.06] [-var tauend 0.168]
 #          [-var vopts "zigzag 0.1"] [-var order 1] [-var cs 0.03] [-var cvisc 0.03]
 #          [-var rkl2 8 -var cvisc 0.5] [-var soften 0.05] [-var cacc 0.1] [-var external euler] [-var lists cutoff]
-#          [-var shock no]
+#          [-var shock no] [-var solver hllc]
 #          [-var margin 0.1]
 #   about 1.5 minutes on one core to tau = 0.168 (docs/disc.md gives what it shows)
+#   a production disc (docs/accuracy-cost.md): -var rkl2 8 -var cvisc 0.5 -var shock no
+#   -var solver hllc (the same ring to tau = 0.054 in 0.4 of the explicit run's time)
 
 # ---- parameters (override with -var NAME VALUE) ----
 variable nu      index 3e-3       # kinematic viscosity (the paper: 3e-3 and 5e-3)
@@ -22,6 +23,7 @@ variable viscous index double-sum # double-sum (the paper), single-sum, or none 
 variable order   index 2          # GSPH order
 variable shock   index yes        # order 2: first order for pairs that approach faster than c/3
                                   # (yes, Inutsuka 2002) or never (no: docs/disc.md)
+variable solver  index exact      # the Riemann solver: exact (the paper) or hllc
 variable hcap    index 0.06       # the largest h the neighbour cutoff covers (99% of the particles
                                   # at tau = 0.016); the sparse tails beyond it keep h = hcap
 variable accrete index 0.2        # particles inside this radius go to the central mass
@@ -63,12 +65,13 @@ fix             sph all sph/godunov cutoff ${rc} eta ${eta} hcap yes lists ${lis
 # the pair styles of the chosen viscosity (labels: LAMMPS's if compares no strings with '-')
 jump            SELF pair_${viscous}
 label           pair_none
-pair_style      godunov/sph isothermal ${cs} order ${order} shock ${shock}
+pair_style      godunov/sph isothermal ${cs} order ${order} shock ${shock} solver ${solver}
 pair_coeff      * *
 jump            SELF pair_done
 label           pair_double-sum
 label           pair_single-sum
-pair_style      hybrid/overlay godunov/sph isothermal ${cs} order ${order} shock ${shock} sph/viscous/${viscous} ${vopts}
+pair_style      hybrid/overlay godunov/sph isothermal ${cs} order ${order} shock ${shock} &
+                solver ${solver} sph/viscous/${viscous} ${vopts}
 pair_coeff      * * godunov/sph
 pair_coeff      * * sph/viscous/${viscous} ${nu}
 label           pair_done
