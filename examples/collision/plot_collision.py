@@ -6,13 +6,12 @@ usage: python plot_collision.py out/collision_gsph2_100.dump [more ...] [--t 0.2
 """
 
 import argparse
-import os
 
 import numpy as np
 
 from sphgodunov.couette import read_dump
 from sphgodunov.riemann import sample
-from sphgodunov.plots import plt, save
+from sphgodunov.plots import plt, save, series_name
 
 
 def main():
@@ -31,7 +30,7 @@ def main():
     axes[1].plot(x, v, "k-", lw=1)
     for path in args.dumps:
         d = read_dump(path)
-        label = os.path.basename(path)[len("collision_"):-len(".dump")]
+        label = series_name(path, "collision_")
         axes[0].plot(d["x"], d["d_rho"], ".", ms=2, label=label)
         axes[1].plot(d["x"], d["vx"], ".", ms=2)
         left, right = d["type"] == 1, d["type"] == 2
@@ -40,7 +39,9 @@ def main():
         ax.set_xlabel("x")
         ax.set_ylabel(name)
         ax.set_xlim(-0.3, 0.3)
-    save(fig, args.png, legend_axis=axes[0])
+    fig.suptitle(f"colliding streams at Mach {args.mach:g}, t = {args.t:g}: particles (points), "
+                 "exact two-shock solution (line)", fontsize=10)
+    save(fig, args.png, legend_axis=axes[0], legend_below=True)
 
 
 if __name__ == "__main__":

@@ -5,12 +5,11 @@ usage: python plot_contact.py out/contact_gsph2_32.dump out/contact_sph_32.dump 
 """
 
 import argparse
-import os
 
 import numpy as np
 
 from sphgodunov.couette import read_dump
-from sphgodunov.plots import plt, save
+from sphgodunov.plots import plt, save, series_name
 
 
 def main():
@@ -26,7 +25,7 @@ def main():
     axes[1].axhline(0.0, color="k", lw=1)
     for path in args.dumps:
         d = read_dump(path)
-        label = os.path.basename(path)[len("contact_"):-len(".dump")]
+        label = series_name(path, "contact_")
         p = (gamma - 1.0) * d["d_rho"] * d["d_u"]
         speed = np.hypot(d["vx"], d["vy"])
         axes[0].plot(d["y"], p, ".", ms=2, label=label)
@@ -36,7 +35,10 @@ def main():
     axes[1].set_ylabel("|v|")
     for ax in axes:
         ax.set_xlabel("y")
-    save(fig, args.png, legend_axis=axes[0])
+    axes[0].set_title("contact of density contrast 4 in pressure balance: p across it (exact: 1)",
+                      fontsize=9)
+    axes[1].set_title("speed (exact: 0)", fontsize=9)
+    save(fig, args.png, legend_axis=axes[0], legend_below=True)
 
 
 if __name__ == "__main__":

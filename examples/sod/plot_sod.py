@@ -5,14 +5,13 @@ usage: python plot_sod.py out/sod_gsph2_200.dump [more dumps ...] [--t 0.15] [--
 """
 
 import argparse
-import os
 
 import numpy as np
 
 from sphgodunov.couette import read_dump
 from sphgodunov.shocktube import SOD, from_lammps_sph, l1_errors
 from sphgodunov.riemann import sample
-from sphgodunov.plots import plt, save
+from sphgodunov.plots import plt, save, series_name
 
 
 def main():
@@ -34,13 +33,15 @@ def main():
         d = read_dump(path)
         if "c_rho" in d:    # in.sod.lammps-sph
             d = from_lammps_sph(d)
-        label = os.path.basename(path)[len("sod_"):-len(".dump")]
+        label = series_name(path, "sod_")
         p = (SOD["gamma"] - 1.0) * d["d_rho"] * d["d_u"]
         for ax, values in zip(axes, (d["d_rho"], d["vx"], p)):
             ax.plot(d["x"], values, ".", ms=2, label=label)
         err = l1_errors(d, args.t)
         print(f"{label}: L1 rho {err['rho']:.3e}  v {err['v']:.3e}  p {err['p']:.3e}")
-    save(fig, args.png, legend_axis=axes[0])
+    axes[1].set_title(f"Sod shock tube at t = {args.t:g}: particles (points), exact solution "
+                      "(line)", fontsize=9)
+    save(fig, args.png, legend_axis=axes[0], legend_below=True)
 
 
 if __name__ == "__main__":

@@ -360,7 +360,7 @@ def figures(out, results):
     sweep = [c for c in CASES_RUN if c.group in ("re_sweep", "re_sweep_hydro") and c.name in results]
     if sweep:
         from .plots import plt, save
-        fig, ax = plt.subplots(figsize=(5.0, 4.0))
+        fig, ax = plt.subplots(figsize=(8.0, 4.0))
         first = "0.2"
         def chosen(group, key, value):
             return lambda c: c.group == group and c.variables[key] == value
@@ -380,7 +380,9 @@ def figures(out, results):
                           label=f"{viscous}: stopped before {first} t_nu")
         ax.set_xlabel(r"Re = L v$_0$/$\nu$ (paper's definition)")
         ax.set_ylabel("row spread of v / v0 (0: laminar)")
-        save(fig, os.path.join(out, "re_sweep.png"), legend_axis=ax)
+        ax.set_title(f"Couette flow between counter-moving plates: laminar or not at {first} t_nu",
+                     fontsize=9)
+        save(fig, os.path.join(out, "re_sweep.png"), legend_axis=ax, legend_outside=True)
     for fig, (nu_u, nu_l) in (("fig5", (0.1, 0.2)), ("fig6", (0.5, 0.1))):
         names = [c.name for c in CASES_RUN if c.name.startswith(f"two_layers_{fig}_") and present(c.name)
                  and c.name.endswith(("smoothed", "single-sum_harmonic"))]
