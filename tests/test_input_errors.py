@@ -242,6 +242,39 @@ ERRORS = [
     # before: a segfault (the new style never initialised)
     ("hub", VISCOUS + "run 0\npair_style sph/viscous/single-sum\npair_coeff * * 0.1\nrun 2 pre no",
      "Pair style sph/viscous/single-sum was defined after the last run's set-up"),
+    # ---- more of the inputs users write (each was tried; the message it gives) -----------
+    ("box", "pair_style godunov/sph\npair_coeff * * 1.4\nrun 0", "Pair style godunov/sph requires fix sph/godunov"),
+    ("box", "pair_style sph/standard\npair_coeff * * 1.4\nrun 0", "Pair style sph/standard requires fix sph/godunov"),
+    ("hub", "pair_style godunov/sph isothermal 0", "isothermal sound speed must be > 0, not 0"),
+    ("hub", "pair_style sph/standard beta -1", "Pair style sph/standard beta must be >= 0, not -1"),
+    ("hub", "pair_style sph/standard alpha", "Illegal pair_style sph/standard alpha command"),
+    ("hub", "pair_style godunov/sph tolerance 0", "tolerance must be in (0, 0.1), not 0"),
+    ("hub", "pair_style godunov/sph volume", "Illegal pair_style godunov/sph volume command"),
+    ("hub", "pair_style godunov/sph\npair_coeff 1 1 1.4 extra", "takes I J gamma, got 4 arguments"),
+    ("hub", "pair_style godunov/sph isothermal 1.0\npair_coeff * * 1.4", "takes I J (no gamma), got 3 arguments"),
+    ("hub", f"pair_style godunov/sph\npair_coeff * * {PAPER} nothere", f"material nothere is not in {PAPER}"),
+    ("hub", "pair_style sph/viscous/double-sum\npair_coeff * * 0.1 0.2", "takes I J nu, got 4 arguments"),
+    ("hub", "pair_style sph/viscous/double-sum\npair_coeff * * abc", "Expected floating point parameter instead of 'abc'"),
+    ("hub", "pair_style sph/viscous/double-sum zigzag", "Illegal pair_style sph/viscous/double-sum zigzag command"),
+    ("hub", "pair_style sph/viscous/double-sum nu", "Illegal pair_style sph/viscous/double-sum nu command"),
+    ("box", "fix s all sph/godunov cutoff 0.1 margin", "Illegal fix sph/godunov margin command"),
+    ("box", "fix s all sph/godunov cutoff 0.1 hfixed", "Illegal fix sph/godunov hfixed command"),
+    ("hub", "fix int all sph/godunov/integrate external", "Illegal fix sph/godunov/integrate external command"),
+    ("hub", "fix int all sph/godunov/integrate ccfl 0", "ccfl must be > 0, not 0"),
+    ("hub", "fix b all sph/godunov/block vx", "Illegal fix sph/godunov/block vx command"),
+    ("hub", VISCOUS + "set group all d_rho -1.0\nfix b all sph/godunov/block vx 0.0\nrun 0",
+     "atom 1 keeps its density but has d_rho = -1"),
+    ("box", "fix g all sph/godunov/gravity 0 0 0 0", "GM must be > 0, not 0"),
+    ("box", "fix g all sph/godunov/gravity 1.0 a 0 0", "Expected floating point parameter instead of 'a'"),
+    # before: a segfault (the two integrators set the step in turn without end)
+    ("hub", VISCOUS + "fix int all sph/godunov/integrate until 0.01\nfix int2 all sph/godunov/integrate\nrun 1",
+     "Fix sph/godunov/integrate int and int2 both set the step from the stability limits"),
+    # before: the atoms moved twice a step
+    ("hub", VISCOUS + "fix nve all nve\nfix int all sph/godunov/integrate\nrun 1",
+     "Fix sph/godunov/integrate int: group all shares atoms with fix nve (nve), which moves them too"),
+    # before: "the step from the stability limits is 0", which the input's timestep was
+    ("hub", VISCOUS + "timestep 0\nfix int all sph/godunov/integrate adapt no\nrun 1",
+     "adapt no takes the input's timestep, which is 0"),
     # ---- fix sph/godunov values that run but compute nothing useful -------------------
     # before: the viscosity counted twice without a word
     ("hub", "pair_style hybrid/overlay sph/viscous/double-sum sph/viscous/single-sum\n"

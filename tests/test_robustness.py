@@ -429,6 +429,12 @@ WARNINGS = [
     (STYLES["godunov"] + "set group all d_u 2.5\nfix int all sph/godunov/integrate\nrun 2\n"
      "create_atoms 1 single 0.51 0.49 0 units box\nrun 2",
      "1 of the 1 atoms created since the last run start with internal energy d_u = 0"),
+    # before: an ideal gas without pressure, without a word
+    (STYLES["godunov"] + "fix int all sph/godunov/integrate\nrun 2",
+     "every atom has internal energy d_u = 0, so the ideal gas has no pressure"),
+    # before: half the lattice stood still as walls with a summation density, without a word
+    (STYLES["viscous"] + "group half id <= 32\nfix int half sph/godunov/integrate\nrun 2",
+     "32 atoms are in no group that a fix moves (this fix's is half)"),
 ]
 
 

@@ -618,22 +618,31 @@ void FixSPHGodunov::set_arrays(int i)
   ++created_atoms_;
 }
 
-/// at the start of a run: the atoms created since the last one that still have u = 0 where an
-/// equation of state reads u (an ideal gas without pressure)
-void FixSPHGodunov::warn_of_created_atoms()
+/// at the start of a run, where an equation of state reads u (an ideal gas): atoms with u = 0
+/// have no pressure, which an unset d_u gives (every atom, or those created since the last run)
+void FixSPHGodunov::warn_of_unset_internal_energy()
 {
   bigint created = 0;
   MPI_Allreduce(&created_atoms_, &created, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   created_atoms_ = 0;
-  if (created == 0 || !pressure_source_ || !pressure_source_->uses_internal_energy()) return;
+  if (!pressure_source_ || !pressure_source_->uses_internal_energy()) return;
   const double *u = internal_energy(), *h = smoothing_length();
-  bigint cold = 0, total = 0;
-  for (int i = 0; i < atom->nlocal; ++i) cold += h[i] == 0.0 && u[i] == 0.0;
-  MPI_Allreduce(&cold, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (total > 0 && comm->me == 0)
+  bigint local[3] = {0, 0, atom->nlocal}, global[3];    // cold new atoms, cold atoms, atoms
+  for (int i = 0; i < atom->nlocal; ++i) {
+    local[0] += h[i] == 0.0 && u[i] == 0.0;
+    local[1] += u[i] == 0.0;
+  }
+  MPI_Allreduce(local, global, 3, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (comm->me != 0) return;
+  // (a run 0 may be what sums the densities from which the input then sets u)
+  if (global[2] > 0 && global[1] == global[2] && update->nsteps > 0)
+    error->warning(FLERR, "Fix sph/godunov: every atom has internal energy d_u = 0, so the ideal "
+                   "gas has no pressure; give it its state with the set command (set group all "
+                   "d_u value)");
+  else if (created > 0 && global[0] > 0)
     error->warning(FLERR, "Fix sph/godunov: {} of the {} atoms created since the last run start "
                    "with internal energy d_u = 0, no pressure in an ideal gas; give them theirs "
-                   "with the set command (set group NAME d_u value)", total, created);
+                   "with the set command (set group NAME d_u value)", global[0], created);
 }
 
 /* ----------------------------------------------------------------------
@@ -644,7 +653,7 @@ void FixSPHGodunov::warn_of_created_atoms()
 
 void FixSPHGodunov::setup_pre_force(int vflag)
 {
-  warn_of_created_atoms();
+  warn_of_unset_internal_energy();
   pre_force(vflag);
   if (time_centring_requested_ && planner_) plan_first_step();
 }

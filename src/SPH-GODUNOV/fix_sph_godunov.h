@@ -362,7 +362,7 @@ class FixSPHGodunov : public Fix {
   std::vector<int> work_index_;
 
   void collect_requests();
-  void warn_of_created_atoms();
+  void warn_of_unset_internal_energy();
   void grow_work_arrays();
   void reserve_work(int neighbours);    // the per-atom neighbour buffers
   void check_kept_density(int i) const;    // an atom that keeps its density has a valid one

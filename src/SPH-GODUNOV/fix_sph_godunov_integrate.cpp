@@ -102,6 +102,12 @@ void FixSPHGodunovIntegrate::init()
   if (rkl2_stages_max_ > 0 && modify->get_fix_by_style("^sph/godunov/integrate$").size() > 1)
     error->all(FLERR, "Fix sph/godunov/integrate {} rkl2: another fix sph/godunov/integrate is "
                "defined; with rkl2 one fix must integrate all the fluid (one group)", id);
+  // one run has one step: one integrator may set it
+  for (Fix *other : modify->get_fix_by_style("^sph/godunov/integrate$"))
+    if (other != this && adapt_ && dynamic_cast<FixSPHGodunovIntegrate *>(other)->adapt_)
+      error->all(FLERR, "Fix sph/godunov/integrate {} and {} both set the step from the stability "
+                 "limits (adapt yes), and a run has one step: integrate all the fluid with one "
+                 "fix, or give the others adapt no", id, other->id);
   blocks_.clear();
   // the stages run in this fix's initial_integrate, before the blocks move in theirs
   if (rkl2_stages_max_ > 0) {
@@ -114,18 +120,36 @@ void FixSPHGodunovIntegrate::init()
                    "define fix sph/godunov/integrate first", id, fix->id);
     }
   }
-  int overlap = 0;
-  for (auto other : modify->get_fix_by_style("^sph/godunov/block$")) {
-    if (rkl2_stages_max_ > 0) blocks_.push_back(dynamic_cast<FixSPHGodunovBlock *>(other));
+  // each atom is moved by one fix: this one, a block, or another integrator of its own group
+  int moved_by_any = 0;
+  for (Fix *other : modify->get_fix_list()) {
+    if (!other->time_integrate) continue;
+    moved_by_any |= other->groupbit;
+    if (other == this) continue;
+    const bool block = utils::strmatch(other->style, "^sph/godunov/block$");
+    if (block && rkl2_stages_max_ > 0) blocks_.push_back(dynamic_cast<FixSPHGodunovBlock *>(other));
+    int overlap = 0, any = 0;
     for (int i = 0; i < atom->nlocal; i++)
       if ((atom->mask[i] & groupbit) && (atom->mask[i] & other->groupbit)) overlap = 1;
+    MPI_Allreduce(&overlap, &any, 1, MPI_INT, MPI_MAX, world);
+    if (any && block)
+      error->all(FLERR, "Fix sph/godunov/integrate: group {} shares atoms with a fix "
+                        "sph/godunov/block; block atoms must not be integrated as fluid",
+                 group->names[igroup]);
+    if (any)
+      error->all(FLERR, "Fix sph/godunov/integrate {}: group {} shares atoms with fix {} ({}), "
+                 "which moves them too, so they would move twice a step; move each atom with "
+                 "one fix", id, group->names[igroup], other->id, other->style);
   }
-  int any = 0;
-  MPI_Allreduce(&overlap, &any, 1, MPI_INT, MPI_MAX, world);
-  if (any)
-    error->all(FLERR, "Fix sph/godunov/integrate: group {} shares atoms with a fix "
-                      "sph/godunov/block; block atoms must not be integrated as fluid",
-               group->names[igroup]);
+  // atoms that no fix moves keep their place while their density is summed: a group left out
+  bigint unmoved = 0, total = 0;
+  for (int i = 0; i < atom->nlocal; i++) unmoved += !(atom->mask[i] & moved_by_any);
+  MPI_Allreduce(&unmoved, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (total > 0 && comm->me == 0)
+    error->warning(FLERR, "Fix sph/godunov/integrate {}: {} atoms are in no group that a fix "
+                   "moves (this fix's is {}); they stay where they are, as walls with a "
+                   "summation density; give them to this fix or to a fix sph/godunov/block",
+                   id, total, group->names[igroup]);
   // after a force evaluation (an earlier run), the plan from its scales, so that the timestep
   // LAMMPS prints at the run's start is the one taken
   if (adapt_ && hub_->density_passes() > 0) {
@@ -389,6 +413,9 @@ void FixSPHGodunovIntegrate::set_timestep()
     }
   }
   const double dt = planned_step(scales);
+  if (!adapt_ && !(dt > 0.0))
+    error->all(FLERR, "Fix sph/godunov/integrate {} adapt no takes the input's timestep, which is "
+               "{}: give a timestep > 0, or adapt yes", id, dt);
   if (!(dt > 0.0) || !std::isfinite(dt))
     error->all(FLERR, "Fix sph/godunov/integrate: the step from the stability limits is {} at step "
                "{} (viscous {}, signal {}, relative speed {}, fixes {}); a smoothing length or "
