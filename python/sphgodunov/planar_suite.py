@@ -364,12 +364,15 @@ def figures(out, results):
         first = "0.2"
         def chosen(group, key, value):
             return lambda c: c.group == group and c.variables[key] == value
-        curves = (("double-sum", "ko-", chosen("re_sweep", "viscous", "double-sum")),
-                  ("single-sum", "bs-", chosen("re_sweep", "viscous", "single-sum")),
-                  ("double sum + GSPH order 1, n = 16", "g^--", chosen("re_sweep_hydro", "order", 1)),
-                  ("double sum + GSPH order 2, n = 16", "rv--", chosen("re_sweep_hydro", "order", 2)))
-        for viscous, style, selected in curves:
+        curves = (("double sum, viscosity only", "ko-", chosen("re_sweep", "viscous", "double-sum")),
+                  ("single sum, viscosity only", "bs-", chosen("re_sweep", "viscous", "single-sum")),
+                  ("double sum + GSPH order 1", "g^--", chosen("re_sweep_hydro", "order", 1)),
+                  ("double sum + GSPH order 2", "rv--", chosen("re_sweep_hydro", "order", 2)))
+        for name, style, selected in curves:
             runs = sorted((c for c in sweep if selected(c)), key=lambda c: -c.variables["nu"])
+            if not runs:
+                continue
+            viscous = f"{name}, n = {runs[0].variables['n']}"
             laminar = [(V0 / c.variables["nu"], results[c.name]["outputs"][first]["spread"])
                        for c in runs if first in results[c.name]["outputs"]]
             stopped = [V0 / c.variables["nu"] for c in runs if first not in results[c.name]["outputs"]]
