@@ -78,9 +78,9 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), half_list_(nullptr),
     half_request_(nullptr), viscous_scale_local_(std::numeric_limits<double>::infinity()),
     signal_scale_local_(std::numeric_limits<double>::infinity()),
-    relative_scale_local_(std::numeric_limits<double>::infinity()), last_iterations_(0), last_passes_(0), last_iterated_(0),
-    last_capped_(0), last_outgrown_(0), last_near_reach_(0), last_uncorrected_(0),
-    created_atoms_(0), centring_dt_(0.0)
+    relative_scale_local_(std::numeric_limits<double>::infinity()), last_iterations_(0),
+    last_passes_(0), last_iterated_(0), last_capped_(0), last_outgrown_(0), last_near_reach_(0),
+    last_uncorrected_(0), created_atoms_(0), centring_dt_(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sph_godunov);
   if (igroup != 0) error->all(FLERR, "Fix sph/godunov must use group all, not {}", arg[1]);

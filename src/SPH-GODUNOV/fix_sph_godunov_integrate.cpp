@@ -34,10 +34,10 @@ static constexpr double VISCOUS_STABLE = 3.0;
 /* ---------------------------------------------------------------------- */
 
 FixSPHGodunovIntegrate::FixSPHGodunovIntegrate(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), hub_(nullptr), cvisc_(0.125), ccfl_(0.3), dtmax_(NO_LIMIT), adapt_(true), until_(NO_LIMIT),
-    dt_viscous_(NO_LIMIT), dt_signal_(NO_LIMIT), dt_relative_(NO_LIMIT), dt_effects_(NO_LIMIT), verlet_external_(true),
-    last_dt_(0.0), planned_dt_(0.0), run_start_wall_(0.0), run_start_time_(0.0), rkl2_stages_max_(0),
-    last_stages_(0)
+    Fix(lmp, narg, arg), hub_(nullptr), cvisc_(0.125), ccfl_(0.3), dtmax_(NO_LIMIT), adapt_(true),
+    until_(NO_LIMIT), dt_viscous_(NO_LIMIT), dt_signal_(NO_LIMIT), dt_relative_(NO_LIMIT),
+    dt_effects_(NO_LIMIT), verlet_external_(true), last_dt_(0.0), planned_dt_(0.0),
+    run_start_wall_(0.0), run_start_time_(0.0), rkl2_stages_max_(0), last_stages_(0)
 {
   int iarg = 3;
   while (iarg < narg) {
