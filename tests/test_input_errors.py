@@ -176,6 +176,13 @@ ERRORS = [
     # before: the step 3 to 10 times the integrator's CFL limit
     ("hub", GODUNOV + "fix int all sph/godunov/integrate\nfix dt all dt/reset 1 NULL NULL 0.01\nrun 0",
      "fix dt (dt/reset) would set another"),
+    # before: the box's tilt followed the step count at fix deform's init-time step (0.05 after
+    # a flow's strain of 3.75), not the flow
+    ("hub", VISCOUS + "fix int all sph/godunov/integrate\nfix d all deform 1 x erate 0.01 remap v\n"
+            "run 10", "integrate int adapt yes: fix d (deform) moves the box by the number of steps"),
+    ("hub", VISCOUS + "fix int all sph/godunov/integrate adapt no until 1.0\n"
+            "fix d all deform 1 x erate 0.01 remap v\nrun 10",
+     "integrate int until: fix d (deform) moves the box"),
     ("hub", "fix int all sph/godunov/integrate external leapfrog",
      "external must be verlet or euler, not leapfrog"),
     ("hub", VISCOUS + "fix int all sph/godunov/integrate\nfix wall all sph/godunov/block vx 0.0\n"

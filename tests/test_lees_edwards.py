@@ -18,7 +18,9 @@ NU = 0.1
 
 def sheared_box(style, newton="on", rkl2=0):
     """An N x N lattice in a triclinic periodic unit box, the ramp v_x = RATE (y - 1/2), viscous
-    style `style` with nu = NU, the box's tilt growing at RATE (remap v)."""
+    style `style` with nu = NU, the box's tilt growing at RATE (remap v), and the step fixed at
+    the viscous limit of the lattice (fix deform moves the box by the steps taken at the run's
+    timestep, so the step must not adapt)."""
     dx = 1.0 / N
     return f"""
         newton {newton}
@@ -37,8 +39,10 @@ def sheared_box(style, newton="on", rkl2=0):
         pair_style sph/viscous/{style}
         pair_coeff * * {NU}
         velocity all ramp vx -0.05 0.05 y 0 1 units box
-        fix integrate all sph/godunov/integrate rkl2 {rkl2}
+        fix integrate all sph/godunov/integrate rkl2 {rkl2} adapt no
         fix shear all deform 1 xy erate {RATE} remap v
+        run 0
+        timestep $(f_integrate[2]*{(rkl2 * rkl2 + rkl2 - 2) / 4 if rkl2 else 1})
         variable ke equal ke
         variable u equal f_sph[1]
         variable px equal mass(all)*vcm(all,x)
@@ -68,7 +72,7 @@ def test_every_row_heats_at_the_rate_of_the_uniform_shear(style, newton, rkl2, a
     # Before the images' de/dt was taken into their owners' frame, the rows next to y = 0
     # cooled (-3.3e-3 at t = 0.49 against +4.9e-4).
     lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
-    lmp.commands_string(sheared_box(style, newton, rkl2) + "run 0")
+    lmp.commands_string(sheared_box(style, newton, rkl2))
     ke0 = lmp.extract_variable("ke")
     lmp.command("run 100")
     t = lmp.get_thermo("time")
@@ -108,3 +112,15 @@ def test_the_sheared_box_is_independent_of_the_number_of_ranks(tmp_path):
     assert u.min() > 0.0
     for column, bound in (("u", 5e-18), ("vx", 1e-16), ("vy", 1e-16)):
         assert np.abs(states[1][column] - states[2][column]).max() < bound, column
+
+
+def test_the_box_shears_with_the_flow():
+    # Given the sheared box with the step fixed (adapt no), when it runs 300 steps in three
+    # runs, then the box's tilt is the flow's strain RATE t. Measured: 1.1e-16 apart (with the
+    # step adapting, fix deform's box took the steps at its own init-time step, now refused)
+    lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    lmp.commands_string(sheared_box("single-sum") + "run 100\nrun 100\nrun 100")
+    t, tilt = lmp.get_thermo("time"), lmp.extract_box()[2]
+    lmp.close()
+    assert t > 1.4
+    assert abs(tilt - RATE * t) < 1e-15

@@ -98,6 +98,17 @@ void FixSPHGodunovIntegrate::init()
       error->all(FLERR, "Fix sph/godunov/integrate {} sets the step from the SPH stability limits; "
                  "fix {} ({}) would set another (measured: 3 to 10 times the CFL limit); remove "
                  "it, and limit the step with the dtmax keyword", id, fix->id, fix->style);
+  // fix deform moves the box by the fraction of the run's steps taken, with the timestep of
+  // its own init (LAMMPS): a step that changes within the run, or a first run's step set after
+  // that init, leaves the box's tilt behind the flow it shears (docs/fix_sph_godunov.rst)
+  if (update->nsteps > 0 && (adapt_ || std::isfinite(until_)))
+    for (Fix *fix : modify->get_fix_by_style("^deform"))
+      error->all(FLERR, "Fix sph/godunov/integrate {} {}: fix {} ({}) moves the box by the "
+                 "number of steps at the timestep of the run's start, so a step that changes "
+                 "would leave the box behind the flow (measured: a tilt of 0.05 after a flow's "
+                 "strain of 3.75); give this fix adapt no and a timestep below its limits "
+                 "(f_{}[2], f_{}[3] after a run 0), and no until", id,
+                 adapt_ ? "adapt yes" : "until", fix->id, fix->style, id, id);
   // the stages advance this fix's group alone, with every other atom's v held
   if (rkl2_stages_max_ > 0 && modify->get_fix_by_style("^sph/godunov/integrate$").size() > 1)
     error->all(FLERR, "Fix sph/godunov/integrate {} rkl2: another fix sph/godunov/integrate is "
