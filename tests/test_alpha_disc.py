@@ -1,19 +1,20 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """The steady alpha disc (docs/disc.md, "An alpha disc"): the thin-disc solution on its own
-(one mass flux, one angular momentum flux), its sampling, and a reduced run of
-examples/alpha_disc whose mass flux through the disc is Mdot."""
+(one mass flux, one angular momentum flux), its sampling, the torque of the viscous styles and
+GSPH's numerical torque on it, and a reduced run of examples/alpha_disc started in the
+scheme's rotational balance, whose mass flux through the disc is Mdot."""
 
 import os
 
 import numpy as np
 import pytest
 
-from conftest import EXAMPLES, per_atom, ring_commands
+from conftest import EXAMPLES, per_atom, ring_commands, run_lmp
 from lammps import lammps
 from sphgodunov.analytic import (alpha_viscosity, ring_surface_density, ring_time,
                                  steady_disc_radial_velocity, steady_disc_surface_density,
                                  tapered_steady_disc_surface_density)
-from sphgodunov.disc import alpha_disc
+from sphgodunov.disc import alpha_disc, write_data
 from sphgodunov.thin_disc import azimuthal_acceleration, evolve
 
 INPUT = os.path.join(EXAMPLES, "alpha_disc", "in.alpha_disc")
@@ -80,24 +81,20 @@ def test_thin_disc_equation_gives_eq_42():
     assert errors[1] < 1e-5 and errors[0] / errors[1] > 3.5
 
 
-@pytest.mark.parametrize("style, bounds", [("sph/viscous/double-sum", (0.97, 1.035)),
-                                           ("sph/viscous/single-sum stress full", (0.995, 1.03))])
-def test_the_viscous_styles_give_the_torque_of_the_thin_disc(tmp_path, style, bounds):
-    # One evaluation of the viscous style with nu = alpha c_s^2 r^3/2 per atom (the
-    # example's atom-style variable) on the 10000-particle alpha disc: the mean a_phi in
-    # radial bands against the thin disc's dG/dr / (2 pi r^2 Sigma) of the same tapered Sigma.
-    # Measured 0.978, 0.996, 0.999, 1.026 in 0.3-0.5, 0.5-0.7, 0.7-0.9, 0.9-1.2 (at 40000
-    # particles 0.993, 0.996, 0.998, 1.020); the edge ring 0.22-0.3 gets 1.28 (1.09 at 40000,
-    # the kernel cut by the edge); the single sum with stress full 1.010, 0.999, 1.000, 1.022
-    disc = alpha_disc(10000)
+BANDS = ((0.3, 0.5), (0.5, 0.7), (0.7, 0.9), (0.9, 1.2))
+
+
+def torque_ratios(disc, tmp_path, pair_commands, bands=BANDS):
+    """One evaluation of the pair style of pair_commands on the alpha disc: the mean a_phi in
+    each radial band against the thin disc's dG/dr / (2 pi r^2 Sigma) of the same tapered Sigma
+    with nu = alpha c_s^2 r^3/2 (alpha = c_s = 0.1)."""
     lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     lmp.commands_string(ring_commands(disc, tmp_path, "alpha", "sphere") + f"""
         neighbor 0.002 bin
         neigh_modify one 10000 page 100000
         variable nu atom 0.1*0.1^2*(x*x+y*y)^0.75
         fix sph all sph/godunov cutoff {3 * np.sqrt(2) * 0.12} hcap yes lists support
-        pair_style {style} nu v_nu
-        pair_coeff * * 0.0
+        {pair_commands}
         run 0
     """)
     x, f, m = per_atom(lmp, "x")[:, :2], per_atom(lmp, "f")[:, :2], per_atom(lmp, "rmass")
@@ -107,6 +104,73 @@ def test_the_viscous_styles_give_the_torque_of_the_thin_disc(tmp_path, style, bo
     nu = lambda rr: alpha_viscosity(rr, 0.1, 0.1)
     sigma = lambda rr: tapered_steady_disc_surface_density(rr, disc["mdot"], 0.1, 0.1, 0.2, 2.0)
     exact = azimuthal_acceleration(r, sigma, nu)
-    for lo, hi in ((0.3, 0.5), (0.5, 0.7), (0.7, 0.9), (0.9, 1.2)):
-        band = (r >= lo) & (r < hi)
-        assert bounds[0] < a_phi[band].mean() / exact[band].mean() < bounds[1], lo
+    return [a_phi[(r >= lo) & (r < hi)].mean() / exact[(r >= lo) & (r < hi)].mean()
+            for lo, hi in bands]
+
+
+@pytest.mark.parametrize("style, bounds", [("sph/viscous/double-sum", (0.97, 1.035)),
+                                           ("sph/viscous/single-sum stress full", (0.995, 1.03))])
+def test_the_viscous_styles_give_the_torque_of_the_thin_disc(tmp_path, style, bounds):
+    # One evaluation of the viscous style with nu = alpha c_s^2 r^3/2 per atom (the
+    # example's atom-style variable) on the 10000-particle alpha disc: the mean a_phi in
+    # radial bands against the thin disc's dG/dr / (2 pi r^2 Sigma) of the same tapered Sigma.
+    # Measured 0.978, 0.996, 0.999, 1.026 in 0.3-0.5, 0.5-0.7, 0.7-0.9, 0.9-1.2 (at 40000
+    # particles 0.993, 0.996, 0.998, 1.020); the edge ring 0.22-0.3 gets 1.28 (1.09 at 40000,
+    # the kernel cut by the edge); the single sum with stress full 1.010, 0.999, 1.000, 1.022
+    ratios = torque_ratios(alpha_disc(10000), tmp_path,
+                           f"pair_style {style} nu v_nu\n        pair_coeff * * 0.0")
+    for (lo, _), ratio in zip(BANDS, ratios):
+        assert bounds[0] < ratio < bounds[1], lo
+
+
+def test_gsph_numerical_torque_is_the_shock_switch_at_the_inner_edge(tmp_path):
+    # GSPH without viscosity (isothermal c_s = 0.1) on the same disc: its torque is numerical,
+    # in units of the alpha = 0.1 viscosity's. With shock no it is at most 1.7% of it from
+    # r = 0.3 out (measured +0.017, +0.004, -0.003, -0.005, -0.007 in 0.3-0.4 ... 0.9-1.2: an
+    # effective alpha below 2e-3) and 0.116 on the edge ring 0.22-0.3. The shock switch solves
+    # the edge's pairs at first order, where the shear across a spacing exceeds c_s (dx/H = 1.3
+    # at r = 0.3): 3.74 times the physical torque there (0.283 at 40000 particles), the cause of
+    # the inner edge's erosion (docs/disc.md). Bounds: 2.5e-2 and [0.08, 0.16] with shock no,
+    # above 3 on the edge with shock yes.
+    disc = alpha_disc(10000)
+    bands = ((0.22, 0.3), (0.3, 0.4), (0.4, 0.5), (0.5, 0.7), (0.7, 0.9), (0.9, 1.2))
+    smooth = torque_ratios(disc, tmp_path, "pair_style godunov/sph isothermal 0.1 shock no\n"
+                           "        pair_coeff * *", bands)
+    assert 0.08 < smooth[0] < 0.16
+    assert max(abs(ratio) for ratio in smooth[1:]) < 2.5e-2
+    switched = torque_ratios(disc, tmp_path, "pair_style godunov/sph isothermal 0.1\n"
+                             "        pair_coeff * *", bands[:1])
+    assert switched[0] > 3.0
+
+
+def run_alpha_disc(tmp_path, name, balance, tend=1.5):
+    """The example input on a 2000-particle disc with the viscosity alone (the single sum,
+    stress full); returns the inward mass flux through its four annuli over time, in Mdot."""
+    disc = alpha_disc(2000)
+    data = tmp_path / f"{name}.data"
+    write_data(str(data), disc, atom_style="sphere")
+    out = tmp_path / name
+    args = ["-in", INPUT, "-nocite", "-log", str(tmp_path / f"{name}.log"), "-screen", "none",
+            "-var", "data", str(data), "-var", "out", str(out), "-var", "hydro", "none",
+            "-var", "viscous", "single-sum", "-var", "balance", balance, "-var", "tend", str(tend),
+            "-var", "dtout", str(tend)]
+    result = run_lmp(args, cwd=os.path.dirname(INPUT))
+    assert result.returncode == 0, open(tmp_path / f"{name}.log").read()[-2000:]
+    flux = np.loadtxt(out / "flux.txt", ndmin=2).T
+    return flux[0], flux[1:] / disc["mdot"]
+
+
+def test_balanced_start_removes_the_epicyclic_swing_of_the_inflow(tmp_path):
+    # The analytic rotation (gravity and the pressure correction) differs from the scheme's
+    # radial force by about 1% of gravity, so the rings start epicyclic oscillations as large
+    # as the inflow: the flux through 0.5-0.7 and 0.7-0.9 swings by 0.93 and 1.18 Mdot (std over
+    # t < 1.5, 2000 particles). Started in the scheme's balance, 0.028 and 0.021 Mdot, about a
+    # mean of 1.049 and 0.886 (the thin-disc equation: 0.98 ... 1.00 and 0.92; at 10000
+    # particles to t = 12 the swing is 0.01 ... 0.07 Mdot, docs/disc.md). Bounds: std 0.06 with
+    # balance and 0.5 without, means within 0.12 of Mdot.
+    _, swinging = run_alpha_disc(tmp_path, "analytic", "no")
+    _, balanced = run_alpha_disc(tmp_path, "balanced", "yes")
+    for band in (1, 2):
+        assert np.std(swinging[band]) > 0.5, band
+        assert np.std(balanced[band]) < 0.06, band
+        assert abs(np.mean(balanced[band]) - 1.0) < 0.12, band
