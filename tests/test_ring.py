@@ -13,7 +13,7 @@ from lammps import lammps
 from sphgodunov.analytic import ring_radial_velocity, ring_surface_density
 from sphgodunov.axisymmetric import numbers, spread_ring
 from sphgodunov.disc import create_atoms, seed_mode, viscous_ring, write_data
-from sphgodunov.ring import score, snapshots
+from sphgodunov.ring import median_torque, score, snapshots
 
 INPUT = os.path.join(EXAMPLES, "ring", "in.ring")
 NU = 3e-3
@@ -131,15 +131,18 @@ def test_python_interface_gives_the_data_file_s_ring(tmp_path):
     live.close()
 
 
-def run_ring(tmp_path, name, nu=NU, viscous="double-sum", nprocs=1, tauend=0.054):
-    """The example input on a 2000-particle ring; returns its snapshots."""
+def run_ring(tmp_path, name, nu=NU, viscous="double-sum", nprocs=1, tauend=0.054, tauout=(),
+             options=()):
+    """The example input on a 2000-particle ring, snapshots at tau 0.016, at tauout and at
+    tauend, with more -var pairs in options; returns its snapshots."""
     data = tmp_path / f"{name}.data"
     write_data(str(data), viscous_ring(2000, nu=nu if viscous != "none" else 0.0),
                atom_style="sphere")
     out = tmp_path / name
     args = ["-in", INPUT, "-nocite", "-log", str(tmp_path / f"{name}.log"), "-screen", "none",
             "-var", "data", str(data), "-var", "out", str(out), "-var", "nu", str(nu),
-            "-var", "viscous", viscous, "-var", "hcap", "0.1", "-var", "tauout", "0.016", str(tauend)]
+            "-var", "viscous", viscous, "-var", "hcap", "0.1", "-var", "tauout", "0.016",
+            *[str(tau) for tau in tauout], str(tauend), "-var", "tauend", str(tauend), *options]
     result = run_lmp(args, nprocs=nprocs, cwd=os.path.dirname(INPUT))
     assert result.returncode == 0, open(tmp_path / f"{name}.log").read()[-2000:]
     return snapshots(str(out))
@@ -201,6 +204,46 @@ def azimuthal_acceleration(tmp_path, pair, particles=10410, hcap=0.06):
     torque = -1.5 * NU * (sigma(r + dr) * np.sqrt(r + dr) - sigma(r - dr) * np.sqrt(r - dr)) / (
         2.0 * dr) / (sigma(r) * r ** 2)
     return r, a_phi, torque
+
+
+def test_median_torque_is_the_inner_half_s_loss_of_angular_momentum():
+    # Keplerian particles on circles; between two snapshots a time 2 apart the inner half's
+    # rotation is slowed by 1e-3, so L_inner falls by 1e-3 sum(m r) and the torque is half that:
+    # the measure to round-off, and nu_eff = G / (3 pi Sigma sqrt(r_median))
+    rng = np.random.default_rng(3)
+    r = np.sort(rng.uniform(0.8, 1.2, 400))
+    phi = rng.uniform(0.0, 2.0 * np.pi, 400)
+    mass = 2.5e-3
+
+    def snap(slow):
+        v = np.sqrt(1.0 / r) - slow * (r < np.median(r))
+        return {"id": np.arange(1, 401), "x": r * np.cos(phi), "y": r * np.sin(phi),
+                "vx": -v * np.sin(phi), "vy": v * np.cos(phi), "d_rho": np.full(400, 0.5)}
+    clock_nu = 3e-3    # tau 0.016 and 0.088 are t = 0 and 2 at this clock
+    result = median_torque({0.016: snap(0.0), 0.088: snap(1e-3)}, mass, clock_nu)
+    expected = 1e-3 * mass * np.sum(r[r < np.median(r)]) / 2.0
+    assert abs(result["torque"] / expected - 1.0) < 1e-12
+    assert result["lost"] == 0
+    assert abs(result["nu_eff"] * 3 * np.pi * 0.5 * np.sqrt(result["r_median"]) - expected) < 1e-15
+
+
+def test_gsph_numerical_viscosity_in_the_cold_ring_is_the_shock_switch(tmp_path):
+    # The control without viscosity (c_s = 0.01, v_r = 0), 2000 particles, t = 0 to 30 (five
+    # orbits; tau 0.016 to 1.096 at the clock of nu = 3e-3), snapshots every unit of time: the
+    # torque across the Lagrangian median (sphgodunov.ring.median_torque) as an effective
+    # viscosity. Measured with the shock switch 6.5e-5 (2% of the paper's nu; alpha = nu
+    # Omega / c_s^2 = 0.65; 16 of the 977 inner particles accreted and left out), without it
+    # 4.0e-6 (-1.4e-6 over the first half: the noise). The spacing is 2.8 H at r = 1 and the
+    # shear across it 4 c_s, so the switch solves the pairs at first order (docs/disc.md).
+    # Bounds: [4.5e-5, 9e-5] and 1.5e-5.
+    taus = [round(0.016 + 0.036 * k, 3) for k in range(1, 30)]
+    mass = viscous_ring(2000, nu=0.0)["m"]
+    switched = median_torque(run_ring(tmp_path, "switch", viscous="none", tauend=1.096,
+                                      tauout=taus), mass, NU)
+    smooth = median_torque(run_ring(tmp_path, "smooth", viscous="none", tauend=1.096,
+                                    tauout=taus, options=("-var", "shock", "no")), mass, NU)
+    assert 4.5e-5 < switched["nu_eff"] < 9e-5
+    assert abs(smooth["nu_eff"]) < 1.5e-5
 
 
 def test_double_sum_gives_the_torque_of_eq_42_and_the_single_sum_a_third(tmp_path):

@@ -87,3 +87,38 @@ def score(snap, tau, nu, tau0=0.016):
             "sigma_rms": float(np.sqrt(np.mean(sigma_error ** 2)) / exact_peak),
             "vr_rms": float(np.sqrt(np.mean(vr_error ** 2))),
             "scatter": float(np.sqrt(np.mean((snap["d_rho"][ring] - median_at) ** 2)) / exact_peak)}
+
+
+def median_torque(snaps, mass, clock_nu, tau0=0.016, gm=1.0):
+    """The torque across the ring's Lagrangian median: the particles that start inside the
+    median radius (of the first snapshot) lose angular momentum L_inner(t) only through the
+    torque G that the outer half exerts on them (radial forces, the breathing of a cold ring
+    among them, change no angular momentum), so G = -dL_inner/dt, a least-squares slope over the
+    snapshots; those of them that the accretion radius swallows by the last snapshot are left
+    out of L_inner at every time. Its effective viscosity is nu_eff = G / (3 pi Sigma sqrt(GM r)) (G = -2 pi r^3
+    nu Sigma dOmega/dr for Keplerian Omega), with Sigma the mean over the snapshots of the
+    azimuthal median at the median radius. snaps: {tau: dump with id, x, y, vx, vy, d_rho} in
+    the clock of examples/ring, t = (tau - tau0) / (12 clock_nu). Returns a dict of t, L_inner,
+    torque, r_median, sigma, nu_eff and lost (how many were left out)."""
+    taus = sorted(snaps)
+    first = snaps[taus[0]]
+    r0 = np.hypot(first["x"], first["y"])
+    r_median = float(np.median(r0))
+    started_inside = first["id"][r0 < r_median].astype(int)
+    # those the accretion radius swallows took angular momentum with them: follow the others
+    inner = np.intersect1d(started_inside, snaps[taus[-1]]["id"].astype(int))
+    t, l_inner, sigma = [], [], []
+    for tau in taus:
+        snap = snaps[tau]
+        keep = np.isin(snap["id"].astype(int), inner)
+        l_inner.append(mass * np.sum(snap["x"][keep] * snap["vy"][keep]
+                                     - snap["y"][keep] * snap["vx"][keep]))
+        t.append((tau - tau0) / (12.0 * clock_nu))
+        near = np.abs(np.hypot(snap["x"], snap["y"]) - r_median) < 0.01
+        sigma.append(float(np.median(snap["d_rho"][near])))
+    t, l_inner = np.array(t), np.array(l_inner)
+    torque = -float(np.polyfit(t, l_inner, 1)[0])
+    mean_sigma = float(np.mean(sigma))
+    return {"t": t, "L_inner": l_inner, "torque": torque, "r_median": r_median,
+            "sigma": mean_sigma, "lost": len(started_inside) - len(inner),
+            "nu_eff": torque / (3.0 * np.pi * mean_sigma * np.sqrt(gm * r_median))}
