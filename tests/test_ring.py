@@ -11,7 +11,7 @@ import numpy as np
 from conftest import EXAMPLES, per_atom, ring_commands, run_lmp
 from lammps import lammps
 from sphgodunov.analytic import ring_radial_velocity, ring_surface_density
-from sphgodunov.axisymmetric import numbers, spread_ring
+from sphgodunov.axisymmetric import inner_angular_momentum, numbers, spread_ring
 from sphgodunov.disc import create_atoms, seed_mode, viscous_ring, write_data
 from sphgodunov.ring import median_torque, score, snapshots
 
@@ -244,6 +244,28 @@ def test_gsph_numerical_viscosity_in_the_cold_ring_is_the_shock_switch(tmp_path)
                                     tauout=taus, options=("-var", "shock", "no")), mass, NU)
     assert 4.5e-5 < switched["nu_eff"] < 9e-5
     assert abs(smooth["nu_eff"]) < 1.5e-5
+
+
+def test_torque_across_the_median_against_the_axisymmetric_equations(tmp_path):
+    # The viscous ring (2000 particles, tau 0.016 -> 0.088, t = 0 -> 2): the angular momentum
+    # the inner half has lost (sphgodunov.ring.median_torque) over what the full axisymmetric
+    # equations' inner half loses (400 Lagrangian annuli, the same mass fraction). Measured at
+    # t = 0.5 and 2: double sum 1.062 and 0.995, the single sum with stress full 0.843 and 0.852
+    # (docs/disc.md: 0.946 at 10410 particles, 0.978 at 40000; the double sum 1.007 at 10410).
+    # Bounds: double sum within 8% at both, stress full in [0.82, 0.88].
+    reference = spread_ring(NU, [0.016, 0.034, 0.088], annuli=True)
+    mass = viscous_ring(2000)["m"]
+    for viscous, options, bounds in (("double-sum", (), (0.92, 1.08)),
+                                      ("single-sum", ("-var", "stress", "full"), (0.82, 0.88))):
+        snaps = run_ring(tmp_path, viscous, viscous=viscous, tauend=0.088, tauout=[0.034],
+                         options=options)
+        r0 = snaps[0.016]["r"]
+        fraction = np.count_nonzero(r0 < np.median(r0)) / len(r0)
+        lost = median_torque(snaps, mass, NU)["L_inner"]
+        exact = [inner_angular_momentum(*reference[tau][2:], fraction) for tau in (0.016, 0.034, 0.088)]
+        for k in (1, 2):
+            ratio = (lost[k] - lost[0]) / (exact[k] - exact[0])
+            assert bounds[0] < ratio < bounds[1], (viscous, k, ratio)
 
 
 def test_double_sum_gives_the_torque_of_eq_42_and_the_single_sum_a_third(tmp_path):

@@ -16,8 +16,9 @@ from .ring import fitted_tau, peak_and_width
 
 
 def spread_ring(nu, taus, cells=400, cs=0.01, gm=1.0, tau0=0.016, r_range=(0.55, 1.55),
-                trace=2.0 / 3.0, radial_viscosity=True, courant=0.2):
-    """{tau: (r, Sigma)} at each tau of taus (ascending), from eqs. (42)-(43) at tau0.
+                trace=2.0 / 3.0, radial_viscosity=True, courant=0.2, annuli=False):
+    """{tau: (r, Sigma)} at each tau of taus (ascending), from eqs. (42)-(43) at tau0; with
+    annuli, {tau: (r, Sigma, m, j)}, each annulus' mass and specific angular momentum too.
 
     Annuli k between nodes r_k and r_k+1 carry a fixed mass m_k and a specific angular
     momentum j_k; nodes carry v_r. Per step (explicit, dt = courant dr^2/nu):
@@ -70,7 +71,19 @@ def spread_ring(nu, taus, cells=400, cs=0.01, gm=1.0, tau0=0.016, r_range=(0.55,
             j = j + step * np.diff(torque) / m
             t += step
         result[tau] = (0.5 * (r[1:] + r[:-1]), m / (np.pi * (r[1:] ** 2 - r[:-1] ** 2)))
+        if annuli:
+            result[tau] += (m, j.copy())
     return result
+
+
+def inner_angular_momentum(m, j, fraction):
+    """The angular momentum of the innermost annuli that hold the given fraction of the mass
+    (the last one in part)."""
+    enclosed = np.cumsum(m)
+    target = fraction * enclosed[-1]
+    k = int(np.searchsorted(enclosed, target))
+    below = enclosed[k - 1] if k else 0.0
+    return float(np.sum(m[:k] * j[:k]) + (target - below) * j[k])
 
 
 def numbers(r, sigma, tau, nu, tau0=0.016):
