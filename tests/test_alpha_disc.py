@@ -174,3 +174,14 @@ def test_balanced_start_removes_the_epicyclic_swing_of_the_inflow(tmp_path):
         assert np.std(swinging[band]) > 0.5, band
         assert np.std(balanced[band]) < 0.06, band
         assert abs(np.mean(balanced[band]) - 1.0) < 0.12, band
+
+
+def test_balance_takes_yes_or_no(tmp_path):
+    # a misspelt -var balance stops the example before it runs, naming the value
+    data = tmp_path / "disc.data"
+    write_data(str(data), alpha_disc(2000), atom_style="sphere")
+    result = run_lmp(["-in", INPUT, "-nocite", "-log", "none", "-var", "data", str(data),
+                      "-var", "out", str(tmp_path / "out"), "-var", "balance", "maybe"],
+                     cwd=os.path.dirname(INPUT))
+    assert result.returncode != 0
+    assert "balance must be yes or no, not maybe" in result.stdout

@@ -95,9 +95,10 @@ def median_torque(snaps, mass, clock_nu, tau0=0.016, gm=1.0):
     torque G that the outer half exerts on them (radial forces, the breathing of a cold ring
     among them, change no angular momentum), so G = -dL_inner/dt, a least-squares slope over the
     snapshots; those of them that the accretion radius swallows by the last snapshot are left
-    out of L_inner at every time. Its effective viscosity is nu_eff = G / (3 pi Sigma sqrt(GM r)) (G = -2 pi r^3
-    nu Sigma dOmega/dr for Keplerian Omega), with Sigma the mean over the snapshots of the
-    azimuthal median at the median radius. snaps: {tau: dump with id, x, y, vx, vy, d_rho} in
+    out of L_inner at every time. Its effective viscosity is
+    nu_eff = G / (3 pi Sigma sqrt(GM r)) (G = -2 pi r^3 nu Sigma dOmega/dr for Keplerian Omega),
+    with Sigma the mean over the snapshots of the median d_rho within 0.01 of the median radius.
+    snaps: {tau: dump with id, x, y, vx, vy, d_rho} in
     the clock of examples/ring, t = (tau - tau0) / (12 clock_nu). Returns a dict of t, L_inner,
     torque, r_median, sigma, nu_eff and lost (how many were left out)."""
     taus = sorted(snaps)
