@@ -46,7 +46,7 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     index_rho_(-1), index_u_(-1), index_h_(-1), sph_force_(nullptr), energy_rate_(nullptr),
     pressure_(nullptr), sound_speed_(nullptr), specific_volume_(nullptr),
     specific_volume_requested_(false), time_centring_requested_(false),
-    requester_viscous_(false), lists_(lmp), density_(lmp), gradients_(lmp),
+    requester_viscous_(false), lists_(lmp), density_(lmp), gradients_(lmp), state_checks_(lmp),
     viscous_substeps_(false),
     in_viscous_stage_(false), density_passes_(0), pair_factor_readers_(0),
     pressure_source_(nullptr), planner_(nullptr), nmax_(0), nmax_hydro_(0),
@@ -122,26 +122,6 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "Fix sph/godunov hfixed {} needs a kernel support of {} > cutoff {}; "
                "raise the cutoff of fix sph/godunov", fixed_h_,
                fixed_h_ * kernel_support() * mutual_factor_, cutoff_);
-
-  // A particle alone in its kernel has rho = m W(0, h) = m w0 / h^d, so h = eta (m/rho)^(1/d)
-  // maps h to eta w0^(-1/d) h: below eta = w0^(1/d) every h shrinks towards 0 before the
-  // neighbours count, and the iteration finds the spurious root h -> 0 (docs/design.md).
-  const int dim = domain->dimension;
-  double self_only_eta = 0.0;
-  SPHGodunov::with_kernel(kernel_, dim, [&](auto kernel) {
-    self_only_eta = std::pow(kernel.value(0.0, 1.0), 1.0 / dim);
-  });
-  if (eta_ <= self_only_eta)
-    error->all(FLERR, "Fix sph/godunov eta {} is too small for the {} kernel in {}d: it must be "
-               "> {:.4f}, where a particle's own weight alone sets its smoothing length and h "
-               "collapses to 0; use eta >= 1", eta_, kernel_ == KernelKind::Gaussian ? "gaussian"
-               : "spline", dim, self_only_eta);
-  // measured on a square lattice: density 0.75% high at eta 0.8 (Gaussian), 2.3% at 0.8 (spline)
-  if (eta_ < 1.4 * self_only_eta && comm->me == 0)
-    error->warning(FLERR, "Fix sph/godunov eta {} is below {:.3f}, 1.4 times the limit where a "
-                   "particle's own weight alone sets h: the summation density of a square "
-                   "lattice is off by more than 0.7% there; use eta >= 1", eta_,
-                   1.4 * self_only_eta);
 
   if (support_lists_ && !atom->radius_flag)
     error->all(FLERR, "Fix sph/godunov lists support sizes each atom's neighbour list by a "
@@ -239,14 +219,6 @@ double *FixSPHGodunov::smoothing_length() const
 
 /* ---------------------------------------------------------------------- */
 
-FixSPHGodunov *FixSPHGodunov::find(LAMMPS *lmp, const char *caller)
-{
-  auto hubs = lmp->modify->get_fix_by_style("^sph/godunov$");
-  if (hubs.empty()) lmp->error->all(FLERR, "{} requires fix sph/godunov", caller);
-  if (hubs.size() > 1) lmp->error->all(FLERR, "{}: more than one fix sph/godunov", caller);
-  return dynamic_cast<FixSPHGodunov *>(hubs.front());
-}
-
 void FixSPHGodunov::request_velocity_gradient(SPHHub::GradientForm form, const char *requester)
 {
   gradients_.request_velocity_gradient(form, requester, requester_viscous_);
@@ -258,26 +230,6 @@ void FixSPHGodunov::set_pressure_source(SPHHub::PressureSource *source, const ch
     error->all(FLERR, "{}: another hydrodynamic pair style in force already gives fix "
                "sph/godunov its equation of state; use one of them", requester);
   pressure_source_ = source;
-}
-
-/* ----------------------------------------------------------------------
-   every pair style in force: the pair style itself or each sub-style of a
-   hybrid (found by name through Force::pair_match, since the host's public
-   headers do not include the hybrid's class)
-------------------------------------------------------------------------- */
-
-static std::vector<Pair *> pair_styles_in_force(Force *force)
-{
-  std::vector<Pair *> styles;
-  if (!force->pair) return styles;
-  if (!utils::strmatch(force->pair_style, "^hybrid")) return {force->pair};
-  for (const auto &entry : *force->pair_map)
-    for (int k = 1;; ++k) {
-      Pair *sub = force->pair_match(entry.first, 1, k);
-      if (!sub || std::find(styles.begin(), styles.end(), sub) != styles.end()) break;
-      styles.push_back(sub);
-    }
-  return styles;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -294,20 +246,7 @@ void FixSPHGodunov::init()
   SPHGodunov::check_host_settings(lmp, cutoff_);
   density_.start_run();
   collect_requests();    // the SPH styles' cutoff is this fix's, so the pair cutoff covers it
-  // the SPH pair styles size atoms by radius for neighbor multi (Pair::finitecutflag), a
-  // radius that only lists support keeps
-  // LAMMPS sorts atoms into collections by their diameter 2 r_i, which reaches 2 W_max - W_min
-  if (neighbor->interval_collection_flag && support_lists_ && neighbor->ncollections > 0 &&
-      neighbor->collection2cut[neighbor->ncollections - 1] < 2.0 * cutoff_ * (1.0 - 1.0e-9))
-    error->all(FLERR, "Fix sph/godunov lists support: the largest interval of neigh_modify "
-               "collection/interval is {}, below twice the cutoff ({}), which the atoms' "
-               "diameters (twice the radius the hub sets) may reach; end the intervals at {}",
-               neighbor->collection2cut[neighbor->ncollections - 1], 2.0 * cutoff_,
-               2.0 * cutoff_);
-  if (neighbor->interval_collection_flag && !support_lists_)
-    error->all(FLERR, "Fix sph/godunov: neigh_modify collection/interval sorts the atoms by "
-               "their radius, which only lists support sets to the kernel support; use lists "
-               "support (with atom_style sphere) or neigh_modify collection/type");
+  lists_.check_collections(support_lists_);
   // lists support: a size-based half list without newton, from which the hub trims its own
   if (support_lists_)
     neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_NEWTON_OFF);
@@ -332,7 +271,7 @@ void FixSPHGodunov::collect_requests()
   pair_factor_readers_ = 0;
   viscous_styles_.clear();
   int clients = 0;
-  for (Pair *style : pair_styles_in_force(force))
+  for (Pair *style : SPHHub::pair_styles_in_force(force))
     if (auto client = dynamic_cast<SPHHub::Client *>(style)) {
       client->check_type_pairs();
       requester_viscous_ = client->viscous();
@@ -445,63 +384,21 @@ void FixSPHGodunov::set_arrays(int i)
   ++created_atoms_;
 }
 
-/// at the start of a run, where an equation of state reads u (an ideal gas): atoms with u = 0
-/// have no pressure, which an unset d_u gives (every atom, or those created since the last run)
-void FixSPHGodunov::warn_of_unset_internal_energy()
-{
-  bigint created = 0;
-  MPI_Allreduce(&created_atoms_, &created, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  created_atoms_ = 0;
-  if (!pressure_source_ || !pressure_source_->uses_internal_energy()) return;
-  const double *u = internal_energy(), *h = smoothing_length();
-  bigint local[3] = {0, 0, atom->nlocal}, global[3];    // cold new atoms, cold atoms, atoms
-  for (int i = 0; i < atom->nlocal; ++i) {
-    local[0] += h[i] == 0.0 && u[i] == 0.0;
-    local[1] += u[i] == 0.0;
-  }
-  MPI_Allreduce(local, global, 3, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (comm->me != 0) return;
-  // (a run 0 may be what sums the densities from which the input then sets u)
-  if (global[2] > 0 && global[1] == global[2] && update->nsteps > 0)
-    error->warning(FLERR, "Fix sph/godunov: every atom has internal energy d_u = 0, so the ideal "
-                   "gas has no pressure; give it its state with the set command (set group all "
-                   "d_u value)");
-  else if (created > 0 && global[0] > 0)
-    error->warning(FLERR, "Fix sph/godunov: {} of the {} atoms created since the last run start "
-                   "with internal energy d_u = 0, no pressure in an ideal gas; give them theirs "
-                   "with the set command (set group NAME d_u value)", global[0], created);
-}
-
 /* ----------------------------------------------------------------------
    the first force evaluation of a run; with time-centred states, the step
-   they look ahead with is the integrator's: the length of its last step,
-   or, before it took one, the step it plans from a dry force evaluation
+   they look ahead with is the integrator's (SPHHub::StepPlanner)
 ------------------------------------------------------------------------- */
 
 void FixSPHGodunov::setup_pre_force(int vflag)
 {
-  warn_of_unset_internal_energy();
+  bigint created = 0;
+  MPI_Allreduce(&created_atoms_, &created, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  created_atoms_ = 0;
+  state_checks_.warn_of_unset_internal_energy(created, internal_energy(), smoothing_length(),
+                                              pressure_source_ &&
+                                                  pressure_source_->uses_internal_energy());
   pre_force(vflag);
-  if (time_centring_requested_ && planner_) plan_first_step();
-}
-
-void FixSPHGodunov::plan_first_step()
-{
-  if (planner_->last_step() > 0.0) {
-    centring_dt_ = planner_->last_step();
-    return;
-  }
-  // the stability scales do not depend on the centring step: a dry evaluation gives them,
-  // and atom->f (which other sub-styles of a hybrid add to) is restored after it
-  const int nall = atom->nlocal + atom->nghost;
-  std::vector<double> saved_force(3 * static_cast<size_t>(nall));
-  for (int i = 0; i < nall; ++i)
-    for (int a = 0; a < 3; ++a) saved_force[3 * i + a] = atom->f[i][a];
-  force->pair->compute(0, 0);
-  centring_dt_ = planner_->planned_step(stability_scales());
-  for (int i = 0; i < nall; ++i)
-    for (int a = 0; a < 3; ++a) atom->f[i][a] = saved_force[3 * i + a];
-  clear_pair_outputs();
+  if (time_centring_requested_ && planner_) centring_dt_ = planner_->plan_first_step(*this);
 }
 
 /* ----------------------------------------------------------------------
@@ -511,7 +408,8 @@ void FixSPHGodunov::plan_first_step()
 void FixSPHGodunov::pre_force(int)
 {
   grow_work_arrays();
-  check_state();
+  state_checks_.check(internal_energy(),
+                      pressure_source_ && pressure_source_->uses_internal_energy());
   const int dim = domain->dimension;
   const int nall = atom->nlocal + atom->nghost;
 
@@ -558,53 +456,6 @@ void FixSPHGodunov::clear_pair_outputs()
   }
   std::fill(std::begin(local_scales_), std::end(local_scales_),
             std::numeric_limits<double>::infinity());
-}
-
-/* ----------------------------------------------------------------------
-   the state the passes read must be finite and physical: positive finite
-   mass, finite x and v, finite u (>= 0 where the equation of state uses it);
-   one branch-free sweep, and the culprit is named only when it fails
-------------------------------------------------------------------------- */
-
-void FixSPHGodunov::check_state()
-{
-  double **x = atom->x;
-  double **v = atom->v;
-  const double *u = internal_energy();
-  const bool u_read = pressure_source_ && pressure_source_->uses_internal_energy();
-  const int nlocal = atom->nlocal;
-  bool all_good = true;
-  for (int i = 0; i < nlocal; ++i) {
-    const double m = particle_mass(i);
-    all_good &= (m > 0.0) & std::isfinite(m) & std::isfinite(u[i]) & !(u_read & (u[i] < 0.0)) &
-        std::isfinite(x[i][0]) & std::isfinite(x[i][1]) & std::isfinite(x[i][2]) &
-        std::isfinite(v[i][0]) & std::isfinite(v[i][1]) & std::isfinite(v[i][2]);
-  }
-  if (all_good) return;
-
-  for (int i = 0; i < nlocal; ++i) {
-    const tagint id = atom->tag[i];
-    const bigint step = update->ntimestep;
-    const double m = particle_mass(i);
-    if (!(m > 0.0) || !std::isfinite(m))
-      error->one(FLERR, "Fix sph/godunov: atom {} has mass {} at step {}; it must be finite and "
-                 "> 0", id, m, step);
-    for (int a = 0; a < 3; ++a)
-      if (!std::isfinite(x[i][a]))
-        error->one(FLERR, "Fix sph/godunov: atom {} has position {} = {} at step {}; a force "
-                   "diverged in the step before", id, "xyz"[a], x[i][a], step);
-    for (int a = 0; a < 3; ++a)
-      if (!std::isfinite(v[i][a]))
-        error->one(FLERR, "Fix sph/godunov: atom {} has velocity v{} = {} at step {}; check the "
-                   "input (velocity, set, variables) or a force that diverged", id, "xyz"[a],
-                   v[i][a], step);
-    if (!std::isfinite(u[i]))
-      error->one(FLERR, "Fix sph/godunov: atom {} has internal energy d_u = {} at step {}; check "
-                 "the input (set d_u, variables) or a force that diverged", id, u[i], step);
-    if (u_read && u[i] < 0.0)
-      error->one(FLERR, "Fix sph/godunov: atom {} has internal energy d_u = {} < 0 at step {}; "
-                 "the ideal-gas pressure (gamma - 1) rho u needs u >= 0", id, u[i], step);
-  }
 }
 
 /// hfixed, with pair styles that read the kept pairs, and a gradient of no correction: the
@@ -761,43 +612,27 @@ double FixSPHGodunov::centring_timestep() const
 
 double FixSPHGodunov::compute_vector(int n)
 {
-  if (n == 0) {
-    const double *u = internal_energy();
-    double local = 0.0, total = 0.0;
-    for (int i = 0; i < atom->nlocal; ++i) local += particle_mass(i) * u[i];
-    MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, world);
-    return total;
-  }
-  if (n == 2) {    // reduced only when asked for, not every step
-    const SPHDensity::Statistics &statistics = density_.statistics();
-    bigint local[2] = {statistics.passes, statistics.iterated}, global[2];
-    MPI_Allreduce(local, global, 2, MPI_LMP_BIGINT, MPI_SUM, world);
-    return global[1] ? static_cast<double>(global[0]) / global[1] : 0.0;
-  }
-  if (n == 5 || n == 6) {
-    const SPHHub::NeighbourView own = full_neighbours();
-    double local[3] = {0.0, 0.0, static_cast<double>(atom->nlocal)}, global[3];
-    for (int ii = 0; ii < own.inum; ++ii) {
-      local[0] += own.numneigh[own.ilist[ii]];
-      if (support_lists_) local[1] += lists_.half().numneigh[own.ilist[ii]];
+  using Count = SPHDensity::Count;
+  switch (n) {
+    case 0: {
+      const double *u = internal_energy();
+      double local = 0.0, total = 0.0;
+      for (int i = 0; i < atom->nlocal; ++i) local += particle_mass(i) * u[i];
+      MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+      return total;
     }
-    // LAMMPS's half list from the full one holds each pair of the full list once
-    if (!support_lists_) local[1] = 0.5 * local[0];
-    MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, world);
-    return global[2] > 0.0 ? global[n - 5] / global[2] : 0.0;
+    case 1: return density_.global_count(Count::MostIterations);
+    case 2: return density_.global_count(Count::PassesPerAtom);
+    case 3: return density_.global_count(Count::Capped);
+    case 4: return density_.global_count(Count::Outgrown);
+    case 5:
+    case 6: return lists_.neighbours_per_atom(full_neighbours(), support_lists_, n == 6);
+    default: {
+      bigint local = gradients_.last_uncorrected(), total = 0;
+      MPI_Allreduce(&local, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+      return static_cast<double>(total);
+    }
   }
-  if (n == 3 || n == 4 || n == 7) {
-    const bigint local =
-        n == 3   ? density_.statistics().capped
-        : n == 4 ? density_.statistics().outgrown
-                 : gradients_.last_uncorrected();
-    bigint total = 0;
-    MPI_Allreduce(&local, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-    return static_cast<double>(total);
-  }
-  int most = 0;
-  MPI_Allreduce(&density_.statistics().iterations, &most, 1, MPI_INT, MPI_MAX, world);
-  return most;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -3,7 +3,6 @@
 
 #include "fix_sph_godunov_block.h"
 
-#include "fix_sph_godunov.h"
 
 #include "atom.h"
 #include "domain.h"
@@ -81,7 +80,7 @@ int FixSPHGodunovBlock::setmask()
 
 void FixSPHGodunovBlock::init()
 {
-  hub_ = FixSPHGodunov::find(lmp, "Fix sph/godunov/block");
+  hub_ = &SPHHub::find_hub(lmp, "Fix sph/godunov/block");
   boundary_groupbit_ = 0;
   for (auto block : modify->get_fix_by_style("^sph/godunov/block$"))
     boundary_groupbit_ |= block->groupbit;

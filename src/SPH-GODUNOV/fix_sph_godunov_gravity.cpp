@@ -3,7 +3,6 @@
 
 #include "fix_sph_godunov_gravity.h"
 
-#include "fix_sph_godunov.h"
 
 #include "sph_point_mass.h"
 
@@ -136,8 +135,7 @@ void FixSPHGodunovGravity::init()
                                  atom->line_flag || atom->tri_flag || atom->body_flag))
     error->all(FLERR, "Fix sph/godunov/gravity accrete needs an atom style without bonds or "
                "bonus data (atomic, sphere), not {}", atom->atom_style);
-  auto hubs = modify->get_fix_by_style("^sph/godunov$");
-  hub_ = hubs.empty() ? nullptr : dynamic_cast<FixSPHGodunov *>(hubs.front());
+  hub_ = SPHHub::find_optional_hub(lmp, "Fix sph/godunov/gravity");
 }
 
 void FixSPHGodunovGravity::setup(int vflag)

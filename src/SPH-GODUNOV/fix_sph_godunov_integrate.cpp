@@ -3,7 +3,6 @@
 
 #include "fix_sph_godunov_integrate.h"
 
-#include "fix_sph_godunov.h"
 
 #include "sph_rkl2.h"
 
@@ -108,7 +107,7 @@ int FixSPHGodunovIntegrate::setmask()
 
 void FixSPHGodunovIntegrate::init()
 {
-  hub_ = FixSPHGodunov::find(lmp, "Fix sph/godunov/integrate");
+  hub_ = &SPHHub::find_hub(lmp, "Fix sph/godunov/integrate");
   // the step is this fix's alone
   for (Fix *fix : modify->get_fix_list())
     if (utils::strmatch(fix->style, "^dt/reset"))
@@ -417,6 +416,28 @@ double FixSPHGodunovIntegrate::planned_step(const SPHHub::StabilityScales &scale
     const double remaining = until_ - current_time();
     if (remaining > 0.0) dt = std::min(dt, remaining);
   }
+  return dt;
+}
+
+/* ----------------------------------------------------------------------
+   the step the first force evaluation of a run looks ahead with: the last
+   step taken, or before it the plan from a dry force evaluation (the
+   stability scales do not depend on the centring step); atom->f, which other
+   sub-styles of a hybrid add to, is restored after it
+------------------------------------------------------------------------- */
+
+double FixSPHGodunovIntegrate::plan_first_step(SPHHub::Hub &hub)
+{
+  if (last_dt_ > 0.0) return last_dt_;
+  const int nall = atom->nlocal + atom->nghost;
+  std::vector<double> saved_force(3 * static_cast<size_t>(nall));
+  for (int i = 0; i < nall; ++i)
+    for (int a = 0; a < 3; ++a) saved_force[3 * i + a] = atom->f[i][a];
+  force->pair->compute(0, 0);
+  const double dt = planned_step(hub.stability_scales());
+  for (int i = 0; i < nall; ++i)
+    for (int a = 0; a < 3; ++a) atom->f[i][a] = saved_force[3 * i + a];
+  hub.clear_pair_outputs();
   return dt;
 }
 

@@ -43,12 +43,11 @@ class FixSPHGodunovIntegrate : public Fix, public SPHHub::StepPlanner {
   void restart(char *) override;
   double memory_usage() override;
 
-  double last_step() const override { return last_dt_; }
-  double planned_step(const SPHHub::StabilityScales &) const override;
+  double plan_first_step(SPHHub::Hub &hub) override;
   bool substeps_viscosity() const override { return rkl2_stages_max_ > 0; }
 
  private:
-  class FixSPHGodunov *hub_;
+  SPHHub::Hub *hub_;
   double cvisc_, ccfl_, dtmax_;
   bool adapt_;
   double until_;                     // end time of the run, or infinity
@@ -72,6 +71,8 @@ class FixSPHGodunovIntegrate : public Fix, public SPHHub::StepPlanner {
   void apply_timestep(double dt);
   void advance_viscous_stages(double dt, int stages);
   double current_time() const;
+  /// the step the integrator takes next, given the global stability scales
+  double planned_step(const SPHHub::StabilityScales &) const;
 };
 
 }    // namespace LAMMPS_NS

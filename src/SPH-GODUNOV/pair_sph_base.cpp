@@ -3,7 +3,6 @@
 
 #include "pair_sph_base.h"
 
-#include "fix_sph_godunov.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -149,7 +148,7 @@ void PairSPHBase::coeff_from_file(char **arg)
 
 void PairSPHBase::init_style()
 {
-  hub_ = FixSPHGodunov::find(lmp, ("Pair style " + style_).c_str());
+  hub_ = &SPHHub::find_hub(lmp, ("Pair style " + style_).c_str());
   // half list: every pair term is antisymmetric; with lists support the hub trims one from its
   // size-based full list at every build (LAMMPS makes no half list from a size-based full one)
   if (!hub_->support_lists()) neighbor->add_request(this);

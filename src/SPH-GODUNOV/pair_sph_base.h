@@ -10,7 +10,7 @@
 #ifndef LMP_PAIR_SPH_BASE_H
 #define LMP_PAIR_SPH_BASE_H
 
-#include "fix_sph_godunov.h"
+#include "sph_godunov_interfaces.h"
 
 #include "atom.h"
 #include "error.h"
@@ -40,7 +40,7 @@ class PairSPHBase : public Pair, public SPHHub::Client {
  protected:
   std::string style_;        // the style name, for messages
   std::string parameter_;    // the per-type parameter's name in pair_coeff
-  FixSPHGodunov *hub_;
+  SPHHub::Hub *hub_;
   double *type_parameter_;   // the parameter per atom type
   /// the type pairs init_one was called for: all of them, except in a hybrid, which calls a
   /// sub-style only for the pairs pair_coeff gave it

@@ -53,7 +53,7 @@ void PairSPHHydroBase::check_parameter(double value, const char *text)
     error->all(FLERR, "Pair coeff for {}: gamma must be > 1, not {}", style_, text);
 }
 
-void PairSPHHydroBase::add_requests(FixSPHGodunov &hub)
+void PairSPHHydroBase::add_requests(SPHHub::Requests &hub)
 {
   hub.set_pressure_source(this, ("Pair style " + style_).c_str());
 }

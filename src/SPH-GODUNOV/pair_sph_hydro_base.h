@@ -8,7 +8,6 @@
 #ifndef LMP_PAIR_SPH_HYDRO_BASE_H
 #define LMP_PAIR_SPH_HYDRO_BASE_H
 
-#include "fix_sph_godunov.h"
 #include "pair_sph_base.h"
 
 namespace LAMMPS_NS {
@@ -16,7 +15,7 @@ namespace LAMMPS_NS {
 class PairSPHHydroBase : public PairSPHBase, public SPHHub::PressureSource {
  public:
   PairSPHHydroBase(class LAMMPS *, const char *style);
-  void add_requests(FixSPHGodunov &hub) override;
+  void add_requests(SPHHub::Requests &hub) override;
 
   void pressure_and_sound_speed(int n, const double *rho, const double *u, double *p,
                                 double *c) override;

@@ -3,7 +3,6 @@
 
 #include "pair_sph_viscous_base.h"
 
-#include "fix_sph_godunov.h"
 #include "sph_kernel.h"
 #include "sph_relative_speed.h"
 

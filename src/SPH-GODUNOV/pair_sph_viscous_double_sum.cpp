@@ -3,7 +3,6 @@
 
 #include "pair_sph_viscous_double_sum.h"
 
-#include "fix_sph_godunov.h"
 #include "sph_kernel.h"
 #include "sph_relative_speed.h"
 #include "sph_viscous_stress.h"
@@ -98,7 +97,7 @@ void PairSPHViscousDoubleSum::settings(int narg, char **arg)
 
 /* ---------------------------------------------------------------------- */
 
-void PairSPHViscousDoubleSum::add_requests(FixSPHGodunov &hub)
+void PairSPHViscousDoubleSum::add_requests(SPHHub::Requests &hub)
 {
   hub.request_pair_factors();
   hub.request_specific_volume();

@@ -3,7 +3,6 @@
 
 #include "pair_sph_viscous_single_sum.h"
 
-#include "fix_sph_godunov.h"
 #include "sph_kernel.h"
 #include "sph_relative_speed.h"
 #include "sph_viscous_stress.h"
@@ -67,7 +66,7 @@ void PairSPHViscousSingleSum::settings(int narg, char **arg)
   }
 }
 
-void PairSPHViscousSingleSum::add_requests(FixSPHGodunov &hub)
+void PairSPHViscousSingleSum::add_requests(SPHHub::Requests &hub)
 {
   hub.request_pair_factors();
   hub.request_specific_volume();

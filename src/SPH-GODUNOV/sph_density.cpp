@@ -33,6 +33,31 @@ void SPHDensity::compute(const Pass &pass)
   pass_ = nullptr;
 }
 
+void SPHDensity::configure(const Settings &settings)
+{
+  settings_ = settings;
+  // A particle alone in its kernel has rho = m W(0, h) = m w0 / h^d, so h = eta (m/rho)^(1/d)
+  // maps h to eta w0^(-1/d) h: below eta = w0^(1/d) every h shrinks towards 0 before the
+  // neighbours count, and the iteration finds the spurious root h -> 0 (docs/design.md).
+  const int dim = domain->dimension;
+  double self_only_eta = 0.0;
+  SPHGodunov::with_kernel(settings_.kernel, dim, [&](auto kernel) {
+    self_only_eta = std::pow(kernel.value(0.0, 1.0), 1.0 / dim);
+  });
+  if (settings_.eta <= self_only_eta)
+    error->all(FLERR, "Fix sph/godunov eta {} is too small for the {} kernel in {}d: it must be "
+               "> {:.4f}, where a particle's own weight alone sets its smoothing length and h "
+               "collapses to 0; use eta >= 1", settings_.eta, settings_.kernel == SPHGodunov::KernelKind::Gaussian ? "gaussian"
+               : "spline", dim, self_only_eta);
+  // measured on a square lattice: density 0.75% high at eta 0.8 (Gaussian), 2.3% at 0.8 (spline)
+  if (settings_.eta < 1.4 * self_only_eta && comm->me == 0)
+    error->warning(FLERR, "Fix sph/godunov eta {} is below {:.3f}, 1.4 times the limit where a "
+                   "particle's own weight alone sets h: the summation density of a square "
+                   "lattice is off by more than 0.7% there; use eta >= 1", settings_.eta,
+                   1.4 * self_only_eta);
+
+}
+
 /* ----------------------------------------------------------------------
    rho_i = sum_j m_j W(x_i - x_j, h_i) with h_i = eta (m_i/rho_i)^(1/d):
    fixed-point iteration from the previous h, bisection when it does not settle
@@ -361,6 +386,23 @@ void SPHDensity::check_kept_density(int i) const
   if (!(rho > 0.0) || !std::isfinite(rho))
     error->one(FLERR, "Fix sph/godunov: atom {} keeps its density but has d_rho = {}; "
                "set it with the set command", atom->tag[i], rho);
+}
+
+double SPHDensity::global_count(Count which) const
+{
+  if (which == Count::MostIterations) {
+    int most = 0;
+    MPI_Allreduce(&statistics_.iterations, &most, 1, MPI_INT, MPI_MAX, world);
+    return most;
+  }
+  if (which == Count::PassesPerAtom) {
+    bigint local[2] = {statistics_.passes, statistics_.iterated}, global[2];
+    MPI_Allreduce(local, global, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+    return global[1] ? static_cast<double>(global[0]) / global[1] : 0.0;
+  }
+  bigint local = which == Count::Capped ? statistics_.capped : statistics_.outgrown, total = 0;
+  MPI_Allreduce(&local, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  return static_cast<double>(total);
 }
 
 double SPHDensity::memory_usage() const

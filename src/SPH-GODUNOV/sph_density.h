@@ -66,14 +66,18 @@ class SPHDensity : protected Pointers {
   };
 
   explicit SPHDensity(LAMMPS *);
-  /// the settings of the hub's keywords, before the first pass
-  void configure(const Settings &settings) { settings_ = settings; }
+  /// the settings of the hub's keywords, before the first pass; stops with an error where eta
+  /// is too small for the kernel to find h, warns where it makes the density inaccurate
+  void configure(const Settings &settings);
 
   /// hfixed: compare H with the spacing at the next pass (a run's first)
   void start_run() { check_fixed_h_ = settings_.fixed_h > 0.0; }
   void compute(const Pass &);
 
   const Statistics &statistics() const { return statistics_; }
+  /// the statistics of the last pass over all ranks (collective; reduced only when asked for)
+  enum class Count { MostIterations, PassesPerAtom, Capped, Outgrown };
+  double global_count(Count) const;
   /// hfixed: sum_j m_j W_ij of owned and ghost atoms, for the reverse communication
   double *density_sums() { return density_sum_.data(); }
   /// hfixed: F(r, H) of each kept pair, for the gradient pass over them

@@ -34,7 +34,7 @@ class SPHGradients : protected Pointers {
   explicit SPHGradients(LAMMPS *);
   ~SPHGradients() override;
 
-  // ---- requests, renewed at every init (FixSPHGodunov::collect_requests) ----------
+  // ---- requests, renewed at every init (the hub's collect_requests) ----------
   void clear_requests();
   /// viscous: the requester is a viscous style (whose G the integrator's stages may compute)
   void request_velocity_gradient(SPHHub::GradientForm, const char *requester, bool viscous);

@@ -25,15 +25,18 @@ struct RiemannSolver {
   ExactRiemannSolver exact;
   HLLCRiemannSolver hllc;
 
+  /// SHOCK: the shock curve of the exact solver; HLLC needs only the sound speeds, which
+  /// gamma p / rho gives for both (with a barotropic law's P and gamma)
+  template <ShockCurve SHOCK = ShockCurve::Adiabatic>
   RiemannResult solve(const FluidState &L, const FluidState &R, double gamma) const
   {
     switch (kind) {
       case RiemannSolverKind::Exact:
-        return exact.solve(L, R, gamma);
+        return exact.solve<SHOCK>(L, R, gamma);
       case RiemannSolverKind::HLLC:
         return hllc.solve(L, R, gamma);
     }
-    return exact.solve(L, R, gamma);    // not reached: every kind has its case
+    return exact.solve<SHOCK>(L, R, gamma);    // not reached: every kind has its case
   }
 
   void weak_star_states(const RiemannPairBatch &batch, int n, double *p, double *u,

@@ -12,18 +12,39 @@
 
 namespace SPHGodunov {
 
+/// The shock of a gas with an energy equation (ideal gas, Rankine-Hugoniot with the
+/// energy jump) or of a barotropic law P = K rho^gamma, whose shocks keep p(rho) (no energy
+/// equation: the Hugoniot is W^2 = (P* - P) / (1/rho - 1/rho*), rho* = rho (P*/P)^(1/gamma)).
+/// Their rarefactions are the same isentrope; at gamma = 1 their shocks coincide too.
+enum class ShockCurve { Adiabatic, Barotropic };
+
 namespace detail {
 
   /// Lagrangian wave speed W and |dp/du*| Z of one side for a trial p* (van Leer 1997,
   /// Cha & Whitworth 2003 eqs. A1-A4); shock for p* >= p_s, rarefaction below it.
   /// gamma = 1 is the isothermal limit of both branches.
+  template <ShockCurve SHOCK = ShockCurve::Adiabatic>
   inline void wave(double pstar, const FluidState &s, double gamma, double &W, double &Z)
   {
     const double C = std::sqrt(gamma * s.p * s.rho);
     const double x = pstar / s.p;
     if (x >= 1.0) {
-      W = C * std::sqrt(1.0 + 0.5 * (gamma + 1.0) / gamma * (x - 1.0));
-      Z = 2.0 * W * W * W / (W * W + C * C);
+      if (SHOCK == ShockCurve::Adiabatic || gamma == 1.0) {
+        W = C * std::sqrt(1.0 + 0.5 * (gamma + 1.0) / gamma * (x - 1.0));
+        Z = 2.0 * W * W * W / (W * W + C * C);
+      } else if (x - 1.0 < 1.0e-8) {
+        W = C;    // the weak-shock limit, where the formula below divides 0 by 0
+        Z = C;
+      } else {
+        // du = sqrt((P* - P) q), q = 1/rho - 1/rho*: W = (P* - P)/du, and
+        // 1/Z = d(du)/dP* = (q + (P* - P)/(gamma P* rho*)) / (2 du), dln rho*/dP* = 1/(gamma P*)
+        const double rho_star = s.rho * std::pow(x, 1.0 / gamma);
+        const double jump = pstar - s.p;
+        const double q = 1.0 / s.rho - 1.0 / rho_star;
+        const double du = std::sqrt(jump * q);
+        W = jump / du;
+        Z = 2.0 * du / (q + jump / (gamma * pstar * rho_star));
+      }
     } else if (1.0 - x < 1.0e-8) {
       W = C;    // both branches meet at x = 1
       Z = C;
@@ -65,6 +86,7 @@ namespace detail {
   /// guess when the acoustic one p is below both pressures, and Newton steps. Kept out of
   /// line, so that solve, whose weak-jump test decides most pairs of a smooth flow, stays
   /// small where it is inlined (the pair loop's pairs that the batch left).
+  template <ShockCurve SHOCK>
   [[gnu::noinline]] inline RiemannResult riemann_exact_iterated(const FluidState &L,
                                                                 const FluidState &R,
                                                                 double gamma, double tolerance,
@@ -91,8 +113,8 @@ namespace detail {
     RiemannResult result{p, 0.0, 0, false, false, false};
     for (int k = 0; k < max_iterations; ++k) {
       double WL, ZL, WR, ZR;
-      wave(p, L, gamma, WL, ZL);
-      wave(p, R, gamma, WR, ZR);
+      wave<SHOCK>(p, L, gamma, WL, ZL);
+      wave<SHOCK>(p, R, gamma, WR, ZR);
       const double uL = L.u - (p - L.p) / WL;
       const double uR = R.u + (p - R.p) / WR;
       const double pnew = std::max(p - ZL * ZR * (uR - uL) / (ZL + ZR), floor);
@@ -129,12 +151,16 @@ struct ExactRiemannSolver {
   double tolerance;
   int max_iterations;
 
+  /// with a barotropic law, p and gamma are those of its polytrope P = K rho^gamma
+  /// (BarotropicLaw: P = p + B), and p* is P*
+  template <ShockCurve SHOCK = ShockCurve::Adiabatic>
   RiemannResult solve(const FluidState &L, const FluidState &R, double gamma) const
   {
     double CL, CR, p, u;
     if (detail::acoustic_star_state(L, R, gamma, tolerance, CL, CR, p, u))
       return {p, u, 0, true, false, false};
-    return detail::riemann_exact_iterated(L, R, gamma, tolerance, max_iterations, CL, CR, p);
+    return detail::riemann_exact_iterated<SHOCK>(L, R, gamma, tolerance, max_iterations, CL,
+                                                 CR, p);
   }
 
   void weak_star_states(const RiemannPairBatch &batch, int n, double *p, double *u,

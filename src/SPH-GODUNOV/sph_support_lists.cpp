@@ -5,6 +5,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "error.h"
 #include "force.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -162,6 +163,42 @@ bool SPHSupportLists::rebuild_needed(bigint near_reach)
   int any = 0;
   MPI_Allreduce(&outgrown, &any, 1, MPI_INT, MPI_MAX, world);
   return any != 0;
+}
+
+/* ----------------------------------------------------------------------
+   the SPH pair styles size atoms by radius for neighbor multi
+   (Pair::finitecutflag), a radius that only lists support keeps; LAMMPS
+   sorts atoms into collections by their diameter 2 r_i, which reaches
+   2 W_max - W_min
+------------------------------------------------------------------------- */
+
+void SPHSupportLists::check_collections(bool support_lists) const
+{
+  if (neighbor->interval_collection_flag && support_lists && neighbor->ncollections > 0 &&
+      neighbor->collection2cut[neighbor->ncollections - 1] < 2.0 * cutoff_ * (1.0 - 1.0e-9))
+    error->all(FLERR, "Fix sph/godunov lists support: the largest interval of neigh_modify "
+               "collection/interval is {}, below twice the cutoff ({}), which the atoms' "
+               "diameters (twice the radius the hub sets) may reach; end the intervals at {}",
+               neighbor->collection2cut[neighbor->ncollections - 1], 2.0 * cutoff_,
+               2.0 * cutoff_);
+  if (neighbor->interval_collection_flag && !support_lists)
+    error->all(FLERR, "Fix sph/godunov: neigh_modify collection/interval sorts the atoms by "
+               "their radius, which only lists support sets to the kernel support; use lists "
+               "support (with atom_style sphere) or neigh_modify collection/type");
+}
+
+double SPHSupportLists::neighbours_per_atom(const SPHHub::NeighbourView &own, bool support_lists,
+                                            bool pairs) const
+{
+  double local[3] = {0.0, 0.0, static_cast<double>(atom->nlocal)}, global[3];
+  for (int ii = 0; ii < own.inum; ++ii) {
+    local[0] += own.numneigh[own.ilist[ii]];
+    if (support_lists) local[1] += half_.numneigh[own.ilist[ii]];
+  }
+  // LAMMPS's half list from the full one holds each pair of the full list once
+  if (!support_lists) local[1] = 0.5 * local[0];
+  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, world);
+  return global[2] > 0.0 ? global[pairs ? 1 : 0] / global[2] : 0.0;
 }
 
 double SPHSupportLists::memory_usage() const

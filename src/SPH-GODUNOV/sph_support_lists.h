@@ -37,6 +37,13 @@ class SPHSupportLists : protected Pointers {
   /// after a density pass that found near_reach supports within half the margin of their
   /// reach on this rank: whether every rank builds again at the next step (collective)
   bool rebuild_needed(bigint near_reach);
+  /// at init: stops with an error where neigh_modify collection/interval cannot hold the
+  /// atoms' sizes (lists support) or sorts them by a radius that no one sets (lists cutoff)
+  void check_collections(bool support_lists) const;
+  /// global neighbours per atom of the own-support list own, or (pairs) pairs per atom of the
+  /// pair styles' list: the trimmed one with lists support, else half of own (collective)
+  double neighbours_per_atom(const SPHHub::NeighbourView &own, bool support_lists,
+                             bool pairs) const;
   double memory_usage() const;
 
  private:

@@ -450,10 +450,119 @@ static void riemann_tests()
 }
 
 // sph_eos.h
+/// The exact Riemann problem of a barotropic law p(rho), solved independently of
+/// sph_riemann_exact.h: the velocity change across each wave from its definition (a shock's
+/// Hugoniot du = sqrt((p* - p)(1/rho - 1/rho*)), a rarefaction's Riemann invariant du =
+/// integral of c/rho drho by Simpson's rule on 2000 intervals), p* by bisection to 1e-15.
+static FluidState barotropic_star(const BarotropicLaw &law, const FluidState &L,
+                                  const FluidState &R)
+{
+  auto velocity_change = [&](double p, const FluidState &s) {
+    const double rho = law.density(p), rho_s = s.rho;
+    if (p >= s.p) return std::sqrt((p - s.p) * (1.0 / rho_s - 1.0 / rho));
+    const int n = 2000;
+    const double d = (rho_s - rho) / n;
+    double sum = 0.0;
+    for (int k = 0; k <= n; ++k) {
+      const double r = rho + k * d;
+      sum += (k == 0 || k == n ? 1.0 : (k % 2 ? 4.0 : 2.0)) * law.sound_speed(r) / r;
+    }
+    return -sum * d / 3.0;
+  };
+  double lo = -law.B * (1.0 - 1e-12), hi = 100.0 * std::max(L.p, R.p) + 10.0 * law.B;
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    const double gap = velocity_change(mid, L) + velocity_change(mid, R) + R.u - L.u;
+    (gap > 0.0 ? hi : lo) = mid;
+  }
+  const double p = 0.5 * (lo + hi);
+  return {law.density(p),
+          0.5 * (L.u + R.u) + 0.5 * (velocity_change(p, R) - velocity_change(p, L)), p};
+}
+
 static void eos_tests()
 {
   check_below("ideal gas p", IdealGas::pressure(2.0, 1.5, 5.0 / 3.0) - 2.0, 1e-15);
   check_below("ideal gas c", IdealGas::sound_speed(1.0, 0.6, 5.0 / 3.0) - 1.0, 1e-15);
+
+  // Tait water in units of rho0 = 1, c0 = 10: p(rho0) = 0, c(rho0) = c0, B = rho0 c0^2/gamma,
+  // and c^2 = dp/drho by a central difference (measured 2e-9 relative at step 1e-5)
+  const BarotropicLaw tait = BarotropicLaw::tait(1.0, 10.0, 7.0);
+  check_below("tait p(rho0)", tait.pressure(1.0), 1e-13);
+  check_below("tait c(rho0)", tait.sound_speed(1.0) - 10.0, 1e-13);
+  check_below("tait B", tait.B - 100.0 / 7.0, 1e-13);
+  check_below("tait p at 1.01 rho0", tait.pressure(1.01) - 100.0 / 7.0 * (std::pow(1.01, 7) - 1),
+              1e-12);
+  const double dpdrho = (tait.pressure(1.02 + 1e-5) - tait.pressure(1.02 - 1e-5)) / 2e-5;
+  check_below("tait c^2 = dp/drho", dpdrho / std::pow(tait.sound_speed(1.02), 2) - 1.0, 1e-8);
+  check_below("tait density(p) inverts p(rho)", tait.density(tait.pressure(0.97)) - 0.97, 1e-14);
+  const BarotropicLaw poly = BarotropicLaw::polytropic(2.0, 5.0 / 3.0);
+  check_below("polytropic p", poly.pressure(1.5) - 2.0 * std::pow(1.5, 5.0 / 3.0), 1e-14);
+  check_below("polytropic c", poly.sound_speed(1.5) -
+              std::sqrt(5.0 / 3.0 * 2.0 * std::pow(1.5, 2.0 / 3.0)), 1e-14);
+  check_below("isothermal c", BarotropicLaw::isothermal(0.3).sound_speed(2.0) - 0.3, 1e-15);
+
+  // the exact solver with the barotropic shock, in P = p + B, against the independent solution
+  // above: Tait water (a dam-break-like jump, two shocks, two rarefactions into tension), and a
+  // polytrope; measured worst |dp*|/(gamma P) 2.4e-16, |du*|/c 5.4e-16 at tol 1e-12, and the
+  // momentum flux across each shock continuous to 2.7e-16: bounds 1e-14
+  const ExactRiemannSolver solver{1.0e-12, 50};
+  struct Case {
+    const char *name;
+    BarotropicLaw law;
+    double rho_left, u_left, rho_right, u_right;
+  } cases[] = {{"tait step", tait, 1.1, 0.0, 1.0, 0.0},
+               {"tait two shocks", tait, 1.0, 1.0, 1.01, -1.5},
+               {"tait two rarefactions", tait, 1.0, -0.8, 1.0, 0.8},
+               {"tait strong step", tait, 1.4, 0.0, 1.0, 0.0},
+               {"polytrope step", poly, 4.0, 0.0, 1.0, 0.3}};
+  double worst_p = 0.0, worst_u = 0.0, worst_rh = 0.0;
+  for (const Case &c : cases) {
+    const FluidState L{c.rho_left, c.u_left, c.law.pressure(c.rho_left)};
+    const FluidState R{c.rho_right, c.u_right, c.law.pressure(c.rho_right)};
+    const FluidState ref = barotropic_star(c.law, L, R);
+    const FluidState PL{L.rho, L.u, L.p + c.law.B}, PR{R.rho, R.u, R.p + c.law.B};
+    const RiemannResult star = solver.solve<ShockCurve::Barotropic>(PL, PR, c.law.gamma);
+    const double scale_p = c.law.K * c.law.gamma * std::pow(std::max(L.rho, R.rho), c.law.gamma);
+    const double scale_u = c.law.sound_speed(std::max(L.rho, R.rho));
+    const double dp = std::fabs(star.p - c.law.B - ref.p) / scale_p;
+    const double du = std::fabs(star.u - ref.u) / scale_u;
+    check(star.converged && dp < 1e-14,
+          std::string(c.name) + ": p* of the barotropic exact solver", dp, 1e-14);
+    check(du < 1e-14, std::string(c.name) + ": u* of the barotropic exact solver", du, 1e-14);
+    worst_p = std::max(worst_p, dp);
+    worst_u = std::max(worst_u, du);
+    // Rankine-Hugoniot (Toro 2009, ch. 3, for mass and momentum alone) across each shock: the
+    // shock speed from the mass jump makes the momentum flux continuous
+    for (const FluidState *side : {&L, &R}) {
+      const double p_star = star.p - c.law.B;
+      if (p_star <= side->p) continue;
+      const double rho_star = c.law.density(p_star);
+      const double S = (rho_star * star.u - side->rho * side->u) / (rho_star - side->rho);
+      const double flux_side = side->rho * (side->u - S) * (side->u - S) + side->p;
+      const double flux_star = rho_star * (star.u - S) * (star.u - S) + p_star;
+      const double rh = std::fabs(flux_side - flux_star) / scale_p;
+      worst_rh = std::max(worst_rh, rh);
+      check(rh < 1e-14, std::string(c.name) + ": momentum flux across the shock", rh, 1e-14);
+    }
+  }
+  // the adiabatic shock curve is not the barotropic one: the Tait step solved with it moves p*
+  {
+    const FluidState PL{1.4, 0.0, tait.pressure(1.4) + tait.B}, PR{1.0, 0.0, tait.B};
+    const double barotropic = solver.solve<ShockCurve::Barotropic>(PL, PR, 7.0).p;
+    const double adiabatic = solver.solve(PL, PR, 7.0).p;
+    check(std::fabs(barotropic - adiabatic) > 1e-4 * tait.B, "tait: the two shock curves differ",
+          std::fabs(barotropic - adiabatic), 1e-4 * tait.B);
+  }
+  // at gamma = 1 (isothermal) the two shock curves are one, to the last bit
+  {
+    const FluidState L{2.0, 0.3, 2.0 * 0.09}, R{1.0, -0.2, 0.09};
+    const RiemannResult a = solver.solve(L, R, 1.0);
+    const RiemannResult b = solver.solve<ShockCurve::Barotropic>(L, R, 1.0);
+    check(a.p == b.p && a.u == b.u, "isothermal: one shock curve", a.p - b.p, 0.0);
+  }
+  std::printf("barotropic exact solver: worst p* error %.2e, u* error %.2e, Rankine-Hugoniot "
+              "%.2e\n", worst_p, worst_u, worst_rh);
 }
 
 // slope limiters on a pair difference D = 0.3 over a separation 0.1 (pair slope 3): every
