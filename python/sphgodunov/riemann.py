@@ -1,8 +1,10 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
-"""Exact solution of the Riemann problem of an ideal gas (Toro 2009, ch. 4), independent of
-the C++ solver: used as the reference of the shock-tube examples and tests."""
+"""Exact solutions of the Riemann problem of an ideal gas (Toro 2009, ch. 4) and of a liquid
+with Tait's law, independent of the C++ solver: the references of the shock-tube examples and
+tests."""
 
 import numpy as np
+from scipy.integrate import quad
 from scipy.optimize import brentq
 
 
@@ -81,3 +83,39 @@ def sample(xi, left, right, gamma):
                     u[k] = 2 / (g + 1) * (-cr + (g - 1) / 2 * ur + s)
                     p[k] = pr * factor ** (2 * g / (g - 1))
     return rho, u, p
+
+
+def tait_pressure(rho, rho0, c0, gamma):
+    """Tait's law p = B ((rho/rho0)^gamma - 1), B = rho0 c0^2/gamma."""
+    return rho0 * c0 ** 2 / gamma * ((rho / rho0) ** gamma - 1.0)
+
+
+def tait_star_state(left, right, rho0, c0, gamma):
+    """(rho*, p*, u*) of the Riemann problem of a liquid with Tait's law, left and
+    right = (rho, u), from the definitions of its two waves: across a shock the Hugoniot of
+    mass and momentum, du = sqrt((p* - p)(1/rho - 1/rho*)); across a rarefaction the Riemann
+    invariant, du = integral of c/rho drho with c^2 = dp/drho (by quadrature). p* by root
+    bracketing; independent of the C++ solver."""
+    B = rho0 * c0 ** 2 / gamma
+
+    def density(p):
+        return rho0 * ((p + B) / B) ** (1.0 / gamma)
+
+    def sound_speed(rho):
+        return c0 * (rho / rho0) ** (0.5 * (gamma - 1.0))
+
+    def velocity_change(p, rho):
+        pk = tait_pressure(rho, rho0, c0, gamma)
+        rho_star = density(p)
+        if p >= pk:
+            return np.sqrt((p - pk) * (1.0 / rho - 1.0 / rho_star))
+        return -quad(lambda r: sound_speed(r) / r, rho_star, rho, epsabs=1e-14, epsrel=1e-12)[0]
+
+    (rl, ul), (rr, ur) = left, right
+
+    def f(p):
+        return velocity_change(p, rl) + velocity_change(p, rr) + ur - ul
+
+    pstar = brentq(f, -B * (1.0 - 1e-12), 100.0 * B, xtol=1e-15 * B, rtol=1e-14)
+    ustar = 0.5 * (ul + ur) + 0.5 * (velocity_change(pstar, rr) - velocity_change(pstar, rl))
+    return density(pstar), pstar, ustar    # a barotropic law has no contact jump

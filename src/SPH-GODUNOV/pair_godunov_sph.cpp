@@ -144,7 +144,7 @@ void PairGodunovSPH::compute(int eflag, int vflag)
   require_initialised();
   ev_init(eflag, vflag);
   for (double &count : counts_) count = 0.0;
-  const bool energy = isothermal_cs_ == 0.0;
+  const bool energy = uses_internal_energy();
   // the keywords that change a pair's work (order, energy equation, limiter, V^2 form) as
   // template arguments, so that no pair tests them
   SPHGodunov::with_kernel(hub_->kernel(), domain->dimension, [&](auto kernel) {
@@ -210,6 +210,7 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
   const auto particle_mass = hub_->particle_masses();
 
   const double *gamma_of_type = gamma();
+  const double *shift_of_type = pressure_shift();    // B of a barotropic law: P = p + B
   const double *vol = hub_->specific_volume();
   double **x = atom->x;
   prepare_supported_pairs<Kernel>(s, h);
@@ -261,7 +262,10 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
         vR += vi[b] * e[b];
         vL += vj[b] * e[b];
       }
-      FluidState left{rho[j], vL, p[j]}, right{rho_i, vR, p_i};
+      // a barotropic law's Riemann problem is solved in P = p + B (sph_eos.h), with the
+      // pair's mean B; an ideal gas has none
+      const double shift = ENERGY ? 0.0 : 0.5 * (shift_of_type[type[i]] + shift_of_type[type[j]]);
+      FluidState left{rho[j], vL, p[j] + shift}, right{rho_i, vR, p_i + shift};
       double slope_rho_i = 0.0, slope_rho_j = 0.0;
       if constexpr (SECOND_ORDER || CUBIC)
         for (int b = 0; b < DIM; b++) {
@@ -296,9 +300,9 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
           const double to_left = 0.5 * r - c[j] * half_dt;
           const double to_right = 0.5 * r - c_i * half_dt;
           const FluidState L2{rho[j] + slope_rho_j * to_left, vL + slope_v_j * to_left,
-                              p[j] + slope_p_j * to_left};
+                              left.p + slope_p_j * to_left};
           const FluidState R2{rho_i - slope_rho_i * to_right, vR - slope_v_i * to_right,
-                              p_i - slope_p_i * to_right};
+                              right.p - slope_p_i * to_right};
           if (L2.rho > 0.0 && L2.p > 0.0 && R2.rho > 0.0 && R2.p > 0.0) {
             left = L2;
             right = R2;
@@ -330,7 +334,7 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
       batch.rho_right[k] = right.rho;
       batch.u_right[k] = right.u;
       batch.p_right[k] = right.p;
-      batch.gamma[k] = ENERGY ? 0.5 * (gamma_of_type[type[i]] + gamma_of_type[type[j]]) : 1.0;
+      batch.gamma[k] = 0.5 * (gamma_of_type[type[i]] + gamma_of_type[type[j]]);
       batch.u_mean[k] = 0.5 * (vL + vR);
     }
 
@@ -354,7 +358,10 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
       const double floor = SPHGodunov::RIEMANN_PRESSURE_FLOOR * pmax;
       left.p = std::max(left.p, floor);
       right.p = std::max(right.p, floor);
-      const SPHGodunov::RiemannResult star = solver_.solve(left, right, batch.gamma[k]);
+      // without an energy equation the law is barotropic, and so are its shocks
+      constexpr auto SHOCK = ENERGY ? SPHGodunov::ShockCurve::Adiabatic
+                                    : SPHGodunov::ShockCurve::Barotropic;
+      const SPHGodunov::RiemannResult star = solver_.solve<SHOCK>(left, right, batch.gamma[k]);
       batch.pstar[k] = star.p;
       batch.ustar[k] = star.u;
       if (!star.converged) counts_[NOT_CONVERGED] += 1.0;
@@ -374,7 +381,8 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
                                                inv_r * inv_r, h_i, h[j], batch.slope_rho_i[k],
                                                batch.slope_rho_j[k]);
       const double bracket = v2.at_hi * batch.fi[k] + v2.at_hj * batch.fj[k];
-      const double pstar = batch.pstar[k];
+      const double pstar = ENERGY ? batch.pstar[k]    // a barotropic law's p* = P* - B
+          : batch.pstar[k] - 0.5 * (shift_of_type[type[i]] + shift_of_type[type[j]]);
       const double mj = particle_mass(j);
       const double fpair = mi * mj * pstar * bracket;    // f_i = - fpair (x_i - x_j)
       for (int b = 0; b < DIM; b++) force_i[b] -= fpair * del[b];
@@ -418,23 +426,21 @@ void PairGodunovSPH::write_restart_settings(FILE *fp)
   int ints[6] = {order_, static_cast<int>(volume_), solver_.exact.max_iterations,
                  static_cast<int>(limiter_), static_cast<int>(solver_.kind),
                  shock_switch_ ? 1 : 0};
-  double reals[2] = {solver_.exact.tolerance, isothermal_cs_};
   fwrite(ints, sizeof(int), 6, fp);
-  fwrite(reals, sizeof(double), 2, fp);
+  fwrite(&solver_.exact.tolerance, sizeof(double), 1, fp);
+  write_law(fp);
 }
 
 void PairGodunovSPH::read_restart_settings(FILE *fp)
 {
   int ints[6];
-  double reals[2];
   if (comm->me == 0) {
     utils::sfread(FLERR, ints, sizeof(int), 6, fp, nullptr, error);
-    utils::sfread(FLERR, reals, sizeof(double), 2, fp, nullptr, error);
+    utils::sfread(FLERR, &solver_.exact.tolerance, sizeof(double), 1, fp, nullptr, error);
   }
   MPI_Bcast(ints, 6, MPI_INT, 0, world);
-  MPI_Bcast(reals, 2, MPI_DOUBLE, 0, world);
-  solver_.exact.tolerance = reals[0];
-  isothermal_cs_ = reals[1];
+  MPI_Bcast(&solver_.exact.tolerance, 1, MPI_DOUBLE, 0, world);
+  read_law(fp);
   order_ = ints[0];
   volume_ = static_cast<VolumeInterpolation>(ints[1]);
   solver_.exact.max_iterations = ints[2];

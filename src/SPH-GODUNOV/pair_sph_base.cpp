@@ -16,12 +16,8 @@
 
 using namespace LAMMPS_NS;
 
-// the columns of a materials file after the name (potentials/README.md)
-static const char *const MATERIAL_COLUMNS[] = {"gamma", "c_s", "nu"};
-static constexpr int NCOLUMNS = 3;
-
-PairSPHBase::PairSPHBase(LAMMPS *lmp, const char *style, const char *parameter) :
-    Pair(lmp), style_(style), parameter_(parameter), hub_(nullptr), type_parameter_(nullptr)
+PairSPHBase::PairSPHBase(LAMMPS *lmp, const char *style) :
+    Pair(lmp), style_(style), hub_(nullptr)
 {
   single_enable = 0;
   finitecutflag = 1;    // lists support: neighbour multi may sort atoms by their radius
@@ -34,7 +30,6 @@ PairSPHBase::~PairSPHBase()
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
-    memory->destroy(type_parameter_);
   }
 }
 
@@ -46,12 +41,37 @@ void PairSPHBase::allocate()
   for (int i = 1; i <= n; i++)
     for (int j = i; j <= n; j++) setflag[i][j] = 0;
   memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
-  memory->create(type_parameter_, n + 1, "pair:type_parameter");
-  for (int i = 0; i <= n; i++) type_parameter_[i] = 0.0;
+  type_parameters_.assign(MAX_PARAMETERS * (n + 1), 0.0);
+}
+
+std::string PairSPHBase::parameter_list() const
+{
+  std::string list;
+  for (const std::string &name : parameter_names()) list += (list.empty() ? "" : " ") + name;
+  return list;
+}
+
+std::vector<double> PairSPHBase::default_parameters() const
+{
+  return std::vector<double>(material_columns().size(), 0.0);
+}
+
+void PairSPHBase::set_type_parameters(int i, const double *values)
+{
+  for (std::size_t k = 0; k < material_columns().size(); k++)
+    type_parameters_[MAX_PARAMETERS * i + k] = values[k];
+}
+
+void PairSPHBase::clear_type_parameters()
+{
+  if (!allocated) return;
+  std::fill(type_parameters_.begin(), type_parameters_.end(), 0.0);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) setflag[i][j] = 0;
 }
 
 /* ----------------------------------------------------------------------
-   pair_coeff I I value: the parameter belongs to an atom type, no mixing
+   pair_coeff I I values: the parameters belong to an atom type, no mixing
 ------------------------------------------------------------------------- */
 
 void PairSPHBase::coeff(int narg, char **arg)
@@ -60,10 +80,12 @@ void PairSPHBase::coeff(int narg, char **arg)
     coeff_from_file(arg);
     return;
   }
-  const int expected = parameter_expected() ? 3 : 2;
+  const std::vector<std::string> names = parameter_names();
+  const int expected = 2 + static_cast<int>(names.size());
   if (narg != expected)
     error->all(FLERR, "Pair coeff for {} takes {}, got {} arguments", style_,
-               expected == 3 ? "I J " + parameter_ : std::string("I J (no ") + parameter_ + ")",
+               names.empty() ? std::string("I J alone")
+                             : "I J " + parameter_list(),
                narg);
   if (!allocated) allocate();
   int ilo, ihi, jlo, jhi;
@@ -71,14 +93,15 @@ void PairSPHBase::coeff(int narg, char **arg)
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
   if (ilo != jlo || ihi != jhi)
     error->all(FLERR, "Pair coeff for {}: {} belongs to an atom type, so I and J must name the "
-                      "same types, not {} {}", style_, parameter_, arg[0], arg[1]);
-  double value = default_parameter();
-  if (expected == 3) {
-    value = utils::numeric(FLERR, arg[2], false, lmp);
-    check_parameter(value, arg[2]);
+               "same types, not {} {}", style_, names.empty() ? "the law" : parameter_list(),
+               arg[0], arg[1]);
+  std::vector<double> values = default_parameters();
+  for (std::size_t k = 0; k < names.size(); k++) {
+    values[k] = utils::numeric(FLERR, arg[2 + k], false, lmp);
+    check_parameter(k, values[k], arg[2 + k]);
   }
   for (int i = ilo; i <= ihi; i++) {
-    type_parameter_[i] = value;
+    set_type_parameters(i, values.data());
     for (int j = i; j <= ihi; j++) setflag[i][j] = 1;
   }
 }
@@ -86,7 +109,8 @@ void PairSPHBase::coeff(int narg, char **arg)
 /* ----------------------------------------------------------------------
    pair_coeff * * FILE name_1 ... name_N: atom type k is the material name_k
    of the materials file (NULL: a type this style leaves to other styles of
-   a hybrid); the style takes its parameter from its column of the file
+   a hybrid); the style takes its parameters from their columns, which the
+   file's first line after the comments names
 ------------------------------------------------------------------------- */
 
 void PairSPHBase::coeff_from_file(char **arg)
@@ -95,9 +119,6 @@ void PairSPHBase::coeff_from_file(char **arg)
   if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
     error->all(FLERR, "Pair coeff for {} with the materials file {} takes * *, not {} {}", style_,
                file, arg[0], arg[1]);
-  const char *column = material_column();
-  int index = 0;
-  while (strcmp(MATERIAL_COLUMNS[index], column) != 0) ++index;
 
   // rank 0 reads the file (its first line's UNITS must be the run's), every rank parses it
   std::string text;
@@ -113,33 +134,56 @@ void PairSPHBase::coeff_from_file(char **arg)
   text.resize(length);
   MPI_Bcast(&text[0], length, MPI_CHAR, 0, world);
 
-  std::map<std::string, std::string> values;    // material -> this style's column
+  const std::vector<std::string> columns = material_columns();
+  std::vector<std::string> header;                             // name and the column names
+  std::map<std::string, std::vector<std::string>> materials;    // name -> this style's columns
+  std::vector<std::size_t> where;                               // this style's columns in a line
   std::size_t start = 0;
   for (int line_number = 1; start < text.size(); ++line_number) {
     const std::size_t end = text.find('\n', start);
     const auto words = utils::split_words(utils::trim_comment(text.substr(start, end - start)));
     start = end == std::string::npos ? text.size() : end + 1;
     if (words.empty()) continue;
-    if (words.size() != NCOLUMNS + 1)
-      error->all(FLERR, "Materials file {} line {}: {} words, where name gamma c_s nu are 4",
-                 file, line_number, words.size());
-    values[words[0]] = words[index + 1];
+    if (header.empty()) {
+      if (words[0] != "name")
+        error->all(FLERR, "Materials file {} line {}: the first line after the comments names "
+                   "the columns (name gamma c_s ...), not {}", file, line_number, words[0]);
+      header = words;
+      for (const std::string &column : columns) {
+        const auto found = std::find(header.begin(), header.end(), column);
+        if (found == header.end())
+          error->all(FLERR, "Pair coeff for {}: materials file {} has no column {}", style_,
+                     file, column);
+        where.push_back(found - header.begin());
+      }
+      continue;
+    }
+    if (words.size() != header.size())
+      error->all(FLERR, "Materials file {} line {}: {} words, where its columns ({}) are {}",
+                 file, line_number, words.size(), utils::join_words(header, " "), header.size());
+    auto &values = materials[words[0]];
+    for (std::size_t k : where) values.push_back(words[k]);
   }
 
   if (!allocated) allocate();
   const int ntypes = atom->ntypes;
+  std::vector<double> values = default_parameters();
+  values.resize(columns.size());
   for (int i = 1; i <= ntypes; i++) {
     const std::string name = arg[2 + i];
     if (name == "NULL") continue;
-    const auto found = values.find(name);
-    if (found == values.end())
+    const auto found = materials.find(name);
+    if (found == materials.end())
       error->all(FLERR, "Pair coeff for {}: material {} is not in {}", style_, name, file);
-    if (found->second == "-")
-      error->all(FLERR, "Pair coeff for {}: {} gives material {} no {}", style_, file, name,
-                 column);
-    const double value = utils::numeric(FLERR, found->second, false, lmp);
-    check_parameter(value, found->second.c_str());
-    type_parameter_[i] = value;
+    for (std::size_t k = 0; k < columns.size(); k++) {
+      const std::string &text_k = found->second[k];
+      if (text_k == "-")
+        error->all(FLERR, "Pair coeff for {}: {} gives material {} no {}", style_, file, name,
+                   columns[k]);
+      values[k] = utils::numeric(FLERR, text_k, false, lmp);
+      check_parameter(k, values[k], text_k.c_str());
+    }
+    set_type_parameters(i, values.data());
   }
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++)
@@ -178,7 +222,7 @@ void PairSPHBase::check_type_pairs() const
                    "but no pair_coeff gave it the pairs {} {}, so they would not interact through "
                    "it; give it all its types first (pair_coeff * * {} value, or a materials "
                    "file), then the types that differ", style_, force->pair_style, i, j,
-                   parameter_, i, j, style_);
+                   parameter_list().empty() ? "law" : parameter_list(), i, j, style_);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -188,7 +232,7 @@ void PairSPHBase::write_restart(FILE *fp)
   write_restart_settings(fp);
   for (int i = 1; i <= atom->ntypes; i++) {
     fwrite(&setflag[i][i], sizeof(int), 1, fp);
-    if (setflag[i][i]) fwrite(&type_parameter_[i], sizeof(double), 1, fp);
+    if (setflag[i][i]) fwrite(&type_parameters_[MAX_PARAMETERS * i], sizeof(double), MAX_PARAMETERS, fp);
   }
 }
 
@@ -201,8 +245,9 @@ void PairSPHBase::read_restart(FILE *fp)
     if (me == 0) utils::sfread(FLERR, &setflag[i][i], sizeof(int), 1, fp, nullptr, error);
     MPI_Bcast(&setflag[i][i], 1, MPI_INT, 0, world);
     if (setflag[i][i]) {
-      if (me == 0) utils::sfread(FLERR, &type_parameter_[i], sizeof(double), 1, fp, nullptr, error);
-      MPI_Bcast(&type_parameter_[i], 1, MPI_DOUBLE, 0, world);
+      double *row = &type_parameters_[MAX_PARAMETERS * i];
+      if (me == 0) utils::sfread(FLERR, row, sizeof(double), MAX_PARAMETERS, fp, nullptr, error);
+      MPI_Bcast(row, MAX_PARAMETERS, MPI_DOUBLE, 0, world);
       for (int j = i + 1; j <= atom->ntypes; j++) setflag[i][j] = 1;
     }
   }

@@ -1,9 +1,10 @@
 /* -*- c++ -*- -------------------------------------------------------------
    SPH-GODUNOV: what every pair style of the package shares (not a style
-   itself): the hub, the half neighbour list with the hub's cutoff, and one
-   parameter per atom type set by pair_coeff I I value, or by
-   pair_coeff * * FILE name ... from a materials file (potentials/), and
-   kept in restarts.
+   itself): the hub, the half neighbour list with the hub's cutoff, and a
+   table of parameters per atom type (at most MAX_PARAMETERS; which ones, the
+   style says) set by pair_coeff I I values, or by pair_coeff * * FILE
+   name ... from the columns of a materials file (potentials/), and kept in
+   restarts.
    Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
@@ -18,13 +19,14 @@
 #include "pair.h"
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
 
 class PairSPHBase : public Pair, public SPHHub::Client {
  public:
-  PairSPHBase(class LAMMPS *, const char *style, const char *parameter);
+  PairSPHBase(class LAMMPS *, const char *style);
   ~PairSPHBase() override;
   void coeff(int, char **) override;
   void init_style() override;
@@ -38,10 +40,11 @@ class PairSPHBase : public Pair, public SPHHub::Client {
   }
 
  protected:
+  static constexpr int MAX_PARAMETERS = 3;
   std::string style_;        // the style name, for messages
-  std::string parameter_;    // the per-type parameter's name in pair_coeff
   SPHHub::Hub *hub_;
-  double *type_parameter_;   // the parameter per atom type
+  /// parameter k of atom type i (1..ntypes), k < parameter_names().size()
+  double type_parameter(int i, int k) const { return type_parameters_[MAX_PARAMETERS * i + k]; }
   /// the type pairs init_one was called for: all of them, except in a hybrid, which calls a
   /// sub-style only for the pairs pair_coeff gave it
   std::vector<char> initialised_pairs_;
@@ -207,15 +210,25 @@ class PairSPHBase : public Pair, public SPHHub::Client {
   }
 
   void allocate();
-  /// false when pair_coeff takes no value (the parameter then is default_parameter())
-  virtual bool parameter_expected() const { return true; }
-  virtual double default_parameter() const { return 1.0; }
-  /// stops with an error naming the value when it is out of range
-  virtual void check_parameter(double value, const char *text) = 0;
-  /// the column of a materials file this style takes its parameter from: gamma, c_s or nu
-  virtual const char *material_column() const = 0;
+  /// the per-type parameters pair_coeff takes after I J, in order; none: pair_coeff I J
+  /// alone, which gives the types default_parameters()
+  virtual std::vector<std::string> parameter_names() const = 0;
+  /// the columns of a materials file that give the parameters a type keeps, in order (those
+  /// of parameter_names(), or the one a style keyword gives when pair_coeff takes none)
+  virtual std::vector<std::string> material_columns() const = 0;
+  /// one value per column of material_columns(): by default 0
+  virtual std::vector<double> default_parameters() const;
+  /// stops with an error naming the value when parameter k is out of range
+  virtual void check_parameter(int k, double value, const char *text) = 0;
+  /// the names of parameter_names(), joined by spaces, for messages
+  std::string parameter_list() const;
+  /// sets atom type i's parameters, one per column of material_columns()
+  void set_type_parameters(int i, const double *values);
+  /// forgets every type's parameters (a new law needs others): pair_coeff must give them
+  void clear_type_parameters();
 
  private:
+  std::vector<double> type_parameters_;    // (ntypes + 1) x MAX_PARAMETERS, row i type i
   std::vector<int> pair_index_;        // pair_arrays()
   std::vector<double> pair_values_;
   void coeff_from_file(char **arg);

@@ -50,10 +50,10 @@ void PairSPHStandard::compute(int eflag, int vflag)
   require_initialised();
   ev_init(eflag, vflag);
   SPHGodunov::with_kernel(hub_->kernel(), domain->dimension, [&](auto kernel) {
-    if (isothermal_cs_ > 0.0)
-      add_hydro_forces<decltype(kernel), false>(kernel);
-    else
+    if (uses_internal_energy())
       add_hydro_forces<decltype(kernel), true>(kernel);
+    else
+      add_hydro_forces<decltype(kernel), false>(kernel);
   });
 }
 
@@ -138,16 +138,17 @@ template <class Kernel, bool ENERGY> void PairSPHStandard::add_hydro_forces(cons
 
 void PairSPHStandard::write_restart_settings(FILE *fp)
 {
-  const double values[3] = {alpha_, beta_, isothermal_cs_};
-  fwrite(values, sizeof(double), 3, fp);
+  const double values[2] = {alpha_, beta_};
+  fwrite(values, sizeof(double), 2, fp);
+  write_law(fp);
 }
 
 void PairSPHStandard::read_restart_settings(FILE *fp)
 {
-  double values[3];
-  if (comm->me == 0) utils::sfread(FLERR, values, sizeof(double), 3, fp, nullptr, error);
-  MPI_Bcast(values, 3, MPI_DOUBLE, 0, world);
+  double values[2];
+  if (comm->me == 0) utils::sfread(FLERR, values, sizeof(double), 2, fp, nullptr, error);
+  MPI_Bcast(values, 2, MPI_DOUBLE, 0, world);
   alpha_ = values[0];
   beta_ = values[1];
-  isothermal_cs_ = values[2];
+  read_law(fp);
 }

@@ -22,7 +22,7 @@
 using namespace LAMMPS_NS;
 
 PairSPHViscousBase::PairSPHViscousBase(LAMMPS *lmp, const char *style) :
-    PairSPHBase(lmp, style, "nu"), dynamic_(DynamicViscosity::Local), eta_(nullptr),
+    PairSPHBase(lmp, style), dynamic_(DynamicViscosity::Local), eta_(nullptr),
     nu_variable_index_(-1), nu_(nullptr), nmax_(0), comm_stage_(CommStage::KinematicViscosity)
 {
   comm_forward = 1;
@@ -70,7 +70,7 @@ bool PairSPHViscousBase::parse_viscosity_keyword(const std::string &key, const s
    pair_coeff I I nu : the kinematic viscosity of atom type(s) I
 ------------------------------------------------------------------------- */
 
-void PairSPHViscousBase::check_parameter(double value, const char *text)
+void PairSPHViscousBase::check_parameter(int, double value, const char *text)
 {
   if (value < 0.0)
     error->all(FLERR, "Pair coeff for {}: kinematic viscosity must be >= 0, not {}", style_, text);
@@ -172,7 +172,7 @@ void PairSPHViscousBase::update_kinematic_viscosities()
   } else {
     const int nall = nlocal + atom->nghost;
     const int *type = atom->type;
-    for (int i = 0; i < nall; i++) nu_[i] = type_parameter_[type[i]];
+    for (int i = 0; i < nall; i++) nu_[i] = type_parameter(type[i], 0);
   }
 }
 

@@ -73,8 +73,9 @@ class PairSPHViscousBase : public PairSPHBase {
   int nmax_;
   CommStage comm_stage_;
 
-  void check_parameter(double value, const char *text) override;
-  const char *material_column() const override { return "nu"; }
+  std::vector<std::string> parameter_names() const override { return {"nu"}; }
+  std::vector<std::string> material_columns() const override { return {"nu"}; }
+  void check_parameter(int, double value, const char *text) override;
   void grow_viscosity_arrays();
   void update_kinematic_viscosities();
   void report_viscous_timescale();

@@ -135,6 +135,21 @@ ERRORS = [
     ("hub", "pair_style godunov/sph isothermal -1", "isothermal sound speed must be > 0, not -1"),
     ("hub", "pair_style godunov/sph\npair_coeff * * 0.9", "gamma must be > 1, not 0.9"),
     ("hub", "pair_style godunov/sph\npair_coeff * *", "takes I J gamma, got 2 arguments"),
+    # ---- the equations of state (eos) ----------------------------------------------------
+    ("hub", "pair_style godunov/sph eos water", "eos must be ideal, isothermal, polytropic or tait, not water"),
+    ("hub", "pair_style sph/standard eos stiff", "eos must be ideal, isothermal, polytropic or tait, not stiff"),
+    ("hub", "pair_style godunov/sph eos tait\npair_coeff * * 1.0 1.0", "takes I J rho0 c0 gamma, got 4 arguments"),
+    ("hub", "pair_style godunov/sph eos tait\npair_coeff * * -1.0 1.0 7.0", "eos tait: rho0 must be > 0, not -1.0"),
+    ("hub", "pair_style godunov/sph eos tait\npair_coeff * * 1.0 0 7.0", "eos tait: c0 must be > 0, not 0"),
+    ("hub", "pair_style godunov/sph eos tait\npair_coeff * * 1.0 1.0 0.5", "eos tait: gamma must be >= 1, not 0.5"),
+    ("hub", "pair_style sph/standard eos polytropic\npair_coeff * * 0.6", "takes I J K gamma, got 3 arguments"),
+    ("hub", "pair_style godunov/sph eos polytropic\npair_coeff * * -0.6 1.4", "eos polytropic: K must be > 0, not -0.6"),
+    ("hub", "pair_style godunov/sph eos isothermal\npair_coeff * * 0", "isothermal sound speed must be > 0, not 0"),
+    # a law's column that a material lacks: couette has no tait_gamma
+    ("hub", f"pair_style godunov/sph eos tait\npair_coeff * * {PAPER} couette", f"{PAPER} gives material couette no tait_gamma"),
+    # a second line with another law forgets the first law's parameters
+    ("hub", "pair_style godunov/sph eos tait\npair_coeff * * 1.0 1.0 7.0\npair_style godunov/sph eos polytropic\nrun 0",
+     "All pair coeffs are not set"),
     # a second line without isothermal: the kept sound speeds are no gammas
     ("hub", "pair_style godunov/sph isothermal 0.7\npair_coeff * *\npair_style godunov/sph\nrun 0",
      "All pair coeffs are not set"),
@@ -259,7 +274,7 @@ ERRORS = [
     ("hub", "pair_style godunov/sph tolerance 0", "tolerance must be in (0, 0.1), not 0"),
     ("hub", "pair_style godunov/sph volume", "Illegal pair_style godunov/sph volume command"),
     ("hub", "pair_style godunov/sph\npair_coeff 1 1 1.4 extra", "takes I J gamma, got 4 arguments"),
-    ("hub", "pair_style godunov/sph isothermal 1.0\npair_coeff * * 1.4", "takes I J (no gamma), got 3 arguments"),
+    ("hub", "pair_style godunov/sph isothermal 1.0\npair_coeff * * 1.4", "takes I J alone, got 3 arguments"),
     ("hub", f"pair_style godunov/sph\npair_coeff * * {PAPER} nothere", f"material nothere is not in {PAPER}"),
     ("hub", "pair_style sph/viscous/double-sum\npair_coeff * * 0.1 0.2", "takes I J nu, got 4 arguments"),
     ("hub", "pair_style sph/viscous/double-sum\npair_coeff * * abc", "Expected floating point parameter instead of 'abc'"),

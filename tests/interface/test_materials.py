@@ -81,7 +81,7 @@ def test_isothermal_sound_speed_per_material(tmp_path):
     # c_s 1 and 2 for the two types: the signal-speed limit ccfl min h/(c_i + c_j) is that of
     # two type-2 particles, 0.3 h/4 (measured to 1e-15 relative on the lattice at rest)
     path = tmp_path / "two.lj.sph"
-    path.write_text("# DATE: 2026-12-16 UNITS: lj CONTRIBUTOR: test\nslow 1.4 1.0 0.1\n"
+    path.write_text("# DATE: 2026-12-16 UNITS: lj CONTRIBUTOR: test\nname gamma c_s nu\nslow 1.4 1.0 0.1\n"
                     "fast 1.4 2.0 0.1\n")
     lmp = fresh()
     lmp.commands_string(lattice_commands(16).replace("create_box 1 box", "create_box 2 box") + f"""
@@ -102,11 +102,31 @@ def test_isothermal_sound_speed_per_material(tmp_path):
 
 def test_liquid_has_no_gamma_and_a_malformed_line_is_named(tmp_path, lmp):
     path = tmp_path / "bad.lj.sph"
-    path.write_text("# DATE: 2026-12-16 UNITS: lj CONTRIBUTOR: test\nwater - 1.0 1e-3\n"
-                    "broken 1.4 1.0\n")
+    header = "# DATE: 2026-12-16 UNITS: lj CONTRIBUTOR: test\nname gamma c_s nu\n"
+    path.write_text(header + "water - 1.0 1e-3\nbroken 1.4 1.0\n")
     lmp.commands_string(lattice_commands(8))
     expect_error(lmp, f"pair_style godunov/sph\npair_coeff * * {path} water",
-                 f"Materials file {path} line 3: 3 words, where name gamma c_s nu are 4")
-    path.write_text("# DATE: 2026-12-16 UNITS: lj CONTRIBUTOR: test\nwater - 1.0 1e-3\n")
+                 f"Materials file {path} line 4: 3 words, where its columns (name gamma c_s nu) "
+                 "are 4")
+    path.write_text(header + "water - 1.0 1e-3\n")
     expect_error(lmp, f"pair_style godunov/sph\npair_coeff * * {path} water",
                  f"{path} gives material water no gamma")
+    # a law whose column the file lacks, and a file without its line of column names
+    expect_error(lmp, f"pair_style godunov/sph eos tait\npair_coeff * * {path} water",
+                 f"materials file {path} has no column rho0")
+    path.write_text("# DATE: 2026-12-16 UNITS: lj CONTRIBUTOR: test\nwater - 1.0 1e-3\n")
+    expect_error(lmp, f"pair_style godunov/sph\npair_coeff * * {path} water",
+                 f"Materials file {path} line 2: the first line after the comments names the "
+                 "columns (name gamma c_s ...), not water")
+
+
+def test_tait_and_polytropic_columns_give_the_numbers():
+    # eos tait from rho0, c_s, tait_gamma (paper.lj.sph poiseuille: 1, 1, 7) and eos polytropic
+    # from K, gamma (couette: 0.6, 5/3) give the forces of the same numbers: measured identical
+    for law, material, numbers in (("tait", "poiseuille", "1.0 1.0 7.0"),
+                                   ("polytropic", "couette", "0.6 1.6666666666666667")):
+        from_file = forces(f"pair_style godunov/sph eos {law}\n"
+                           f"pair_coeff * * {PAPER} {material} {material}\n")
+        by_hand = forces(f"pair_style godunov/sph eos {law}\npair_coeff * * {numbers}\n")
+        assert np.abs(from_file[0]).max() > 0.0
+        assert np.array_equal(from_file[0], by_hand[0]) and np.array_equal(from_file[1], by_hand[1])

@@ -117,17 +117,22 @@ def test_signal_speed_limit_counts_the_approach_of_each_pair(lmp, pair):
 
 
 # measured: second-order GSPH and first-order GSPH continue to the last bit; isothermal and
-# standard SPH to 6.7e-16 in v and 4.4e-16 in u (= 2.5, summation order of the rebuilt ghosts); pair settings, gamma and c_s come from the pair's restart data, the step
+# standard SPH to 6.7e-16 in v and 4.4e-16 in u (= 2.5, summation order of the rebuilt ghosts);
+# GSPH with eos tait and sph/standard with eos polytropic within 1e-15; pair settings, the
+# law, gamma, c_s and the law's parameters come from the pair's restart data, the step
 # length second-order states are time-centred with from the integrator's (without it, second
 # order differed by 5.3e-8 in v)
 @pytest.mark.parametrize("pair", ["godunov/sph order 1", "godunov/sph order 1 isothermal 0.7",
+                                  "godunov/sph order 2 eos tait", "sph/standard eos polytropic",
                                   "sph/standard alpha 0.5", "godunov/sph order 2 tolerance 1e-8",
                                   "godunov/sph order 2 limiter pairwise volume cubic",
                                   "godunov/sph order 2 limiter minmod",
                                   "godunov/sph order 2 shock no limiter minmod"])
 def test_hydro_restart_continues_like_one_run(tmp_path, pair):
 
-    coeff = "* *" if "isothermal" in pair else "* * 1.4"
+    coeff = {"isothermal": "* *", "tait": "* * 1.0 1.0 7.0",
+             "polytropic": "* * 0.6 1.6666666666666667"}
+    coeff = next((value for key, value in coeff.items() if key in pair), "* * 1.4")
 
     def start():
         lmp = new_lammps()
