@@ -235,9 +235,10 @@ void FixSPHGodunovIntegrate::initial_integrate(int)
     advance_viscous_stages(dt, last_stages_);
   }
 
+  const SPHHub::ParticleMasses particle_mass = hub_->particle_masses();
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double inv_mass = 1.0 / hub_->particle_mass(i);
+    const double inv_mass = 1.0 / particle_mass(i);
     double xdot_dot_asph = 0.0;
     for (int a = 0; a < 3; a++) {
       const double accel = f[i][a] * inv_mass;
@@ -294,9 +295,10 @@ void FixSPHGodunovIntegrate::advance_viscous_stages(double dt, int stages)
   const double *dedt = stage_energy_rate_;
   hub_->evaluate_viscous_rates(stage_force_, stage_energy_rate_);
   const double first = SPHGodunov::rkl2_stage(stages, 1).mu_tilde * dt;
+  const SPHHub::ParticleMasses particle_mass = hub_->particle_masses();
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double inv_mass = 1.0 / hub_->particle_mass(i);
+    const double inv_mass = 1.0 / particle_mass(i);
     for (int a = 0; a < 3; a++) {
       stage_start_[4 * i + a] = stage_before_[4 * i + a] = v[i][a];
       start_rate_[4 * i + a] = fv[i][a] * inv_mass;
@@ -313,7 +315,7 @@ void FixSPHGodunovIntegrate::advance_viscous_stages(double dt, int stages)
     const double start_share = 1.0 - c.mu - c.nu;
     for (int i = 0; i < nlocal; i++) {
       if (!(mask[i] & groupbit)) continue;
-      const double inv_mass = 1.0 / hub_->particle_mass(i);
+      const double inv_mass = 1.0 / particle_mass(i);
       double *before = &stage_before_[4 * i];
       const double *start = &stage_start_[4 * i];
       const double *rate0 = &start_rate_[4 * i];
@@ -355,9 +357,10 @@ void FixSPHGodunovIntegrate::final_integrate()
   double **f_sph = hub_->sph_force();
   int *mask = atom->mask;
   const double half_dt = 0.5 * update->dt;
+  const SPHHub::ParticleMasses particle_mass = hub_->particle_masses();
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double scale = half_dt / hub_->particle_mass(i);
+    const double scale = half_dt / particle_mass(i);
     for (int a = 0; a < 3; a++) v[i][a] += scale * (f[i][a] - f_sph[i][a]);
   }
 }

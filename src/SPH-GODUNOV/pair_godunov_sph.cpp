@@ -213,11 +213,10 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
   const double *shift_of_type = pressure_shift();    // B of a barotropic law: P = p + B
   const double *vol = hub_->specific_volume();
   double **x = atom->x;
-  prepare_supported_pairs<Kernel>(s, h);
+  const SPHHub::NeighbourView pairs = prepare_supported_pairs<Kernel>(s, h);
   // the CFL scale min h / v_sig as the fraction signal_h / signal_v, compared by
   // cross-multiplication (both positive), so that a pair does not divide for it
   double signal_h = std::numeric_limits<double>::infinity(), signal_v = 1.0;
-  const SPHHub::NeighbourView pairs = neighbour_pairs();
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
     const double *xi = x[i], *vi = v[i];

@@ -53,6 +53,10 @@ class PairSPHBase : public Pair, public SPHHub::Client {
   std::vector<int> work_index_;
   std::vector<double> work_rsq_, work_h_, work_fi_, work_fj_, work_del_;
   bool reading_kept_pairs_ = false;    // this pair loop reads the hub's kept pairs
+  // what the per-atom helpers of the current pair loop read, kept by start_pair_loop
+  SPHHub::NeighbourView loop_pairs_{0, nullptr, nullptr, nullptr};
+  bool loop_uniform_h_ = false;
+  const SPHHub::KeptPairs *loop_kept_ = nullptr;
 
   /// call first in compute: a pair style defined after the last run's set-up and run with
   /// `run N pre no` was never initialised (no hub, no list), which LAMMPS does not check
@@ -70,6 +74,17 @@ class PairSPHBase : public Pair, public SPHHub::Client {
     if (hub_->support_lists()) return hub_->half_neighbours();
     return {list->inum, list->ilist, list->numneigh, list->firstneigh};
   }
+  /// Call at the start of a pair loop that reads kernel_gradients_of_neighbours: its half
+  /// list, which it keeps with the hub's settings that the per-atom helpers read (one call to
+  /// the hub per loop, not per atom). A loop over supported_pairs calls
+  /// prepare_supported_pairs instead, which calls this.
+  SPHHub::NeighbourView start_pair_loop()
+  {
+    loop_pairs_ = neighbour_pairs();
+    loop_uniform_h_ = hub_->uniform_smoothing_length();
+    reading_kept_pairs_ = false;
+    return loop_pairs_;
+  }
 
   /// The neighbours j of atom i in the half list inside the kernel support of s h_i or s h_j,
   /// in work_index_, with x_i - x_j in work_del_[3k..3k+2] (unless SEPARATIONS is false, for
@@ -80,9 +95,8 @@ class PairSPHBase : public Pair, public SPHHub::Client {
   int kernel_gradients_of_neighbours(int i, double s, const double *h)
   {
     double **x = atom->x;
-    const SPHHub::NeighbourView pairs = neighbour_pairs();
-    const int *jlist = pairs.firstneigh[i];
-    const int jnum = pairs.numneigh[i];
+    const int *jlist = loop_pairs_.firstneigh[i];
+    const int jnum = loop_pairs_.numneigh[i];
     if (static_cast<int>(work_index_.size()) < jnum) {
       work_index_.resize(jnum);
       for (auto *buffer : {&work_rsq_, &work_h_, &work_fi_, &work_fj_}) buffer->resize(jnum);
@@ -107,7 +121,7 @@ class PairSPHBase : public Pair, public SPHHub::Client {
       work_h_[n++] = s * h[j];
     }
     Kernel::gradient_factors(work_rsq_.data(), n, s * h[i], work_fi_.data());
-    if (hub_->uniform_smoothing_length())    // hfixed: F(r, s h_j) = F(r, s h_i)
+    if (loop_uniform_h_)    // hfixed: F(r, s h_j) = F(r, s h_i)
       std::copy(work_fi_.begin(), work_fi_.begin() + n, work_fj_.begin());
     else
       Kernel::gradient_factors(work_rsq_.data(), work_h_.data(), n, work_fj_.data());
@@ -122,21 +136,21 @@ class PairSPHBase : public Pair, public SPHHub::Client {
     const double *fi, *fj;
   };
   /// Call at the start of each pair loop that reads supported_pairs with the hub's mutual
-  /// factor s (and request_pair_factors in add_requests). Where the hub keeps pair factors,
-  /// the first loop after a density pass computes them for every pair and keeps them, and
-  /// the loops after it read them, as long as they walk the same list (LAMMPS gives the
-  /// sub-styles of a hybrid one list unless their type pairs differ); elsewhere each loop
-  /// computes its own (docs/design.md).
-  template <class Kernel> void prepare_supported_pairs(double s, const double *h)
+  /// factor s (and request_pair_factors in add_requests); returns the loop's half list
+  /// (start_pair_loop). Where the hub keeps pair factors, the first loop after a density pass
+  /// computes them for every pair and keeps them, and the loops after it read them, as long as
+  /// they walk the same list (LAMMPS gives the sub-styles of a hybrid one list unless their
+  /// type pairs differ); elsewhere each loop computes its own (docs/design.md).
+  template <class Kernel> SPHHub::NeighbourView prepare_supported_pairs(double s, const double *h)
   {
-    reading_kept_pairs_ = false;
-    if (!hub_->keeps_pair_factors()) return;
+    const SPHHub::NeighbourView pairs = start_pair_loop();
+    if (!hub_->keeps_pair_factors()) return pairs;
     SPHHub::KeptPairs &kept = hub_->kept_pairs();
-    const SPHHub::NeighbourView pairs = neighbour_pairs();
+    loop_kept_ = &kept;
     if (kept.pass == hub_->density_passes()) {
       reading_kept_pairs_ = kept.list.inum == pairs.inum && kept.list.ilist == pairs.ilist &&
           kept.list.firstneigh == pairs.firstneigh;
-      return;
+      return pairs;
     }
     kept.start(hub_->density_passes(), pairs);
     for (int ii = 0; ii < pairs.inum; ++ii) {
@@ -148,11 +162,12 @@ class PairSPHBase : public Pair, public SPHHub::Client {
     }
     kept.first[pairs.inum] = kept.index.size();
     reading_kept_pairs_ = true;
+    return pairs;
   }
   template <class Kernel> SupportedPairs supported_pairs(int ii, int i, double s, const double *h)
   {
     if (reading_kept_pairs_) {
-      const SPHHub::KeptPairs &kept = hub_->kept_pairs();
+      const SPHHub::KeptPairs &kept = *loop_kept_;
       const std::size_t first = kept.first[ii];
       const double *fi = kept.fi.data() + first;
       return {static_cast<int>(kept.first[ii + 1] - first), kept.index.data() + first, fi,

@@ -82,7 +82,7 @@ template <class Kernel, bool ENERGY> void PairSPHStandard::add_hydro_forces(cons
   const auto particle_mass = hub_->particle_masses();
   double signal_scale = std::numeric_limits<double>::infinity();
 
-  const SPHHub::NeighbourView pairs = neighbour_pairs();
+  const SPHHub::NeighbourView pairs = start_pair_loop();
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
     const double mi = particle_mass(i);

@@ -141,9 +141,8 @@ template <class Kernel> void PairSPHViscousBase::report_relative_speeds()
   double **v = atom->v;
   const double *h = hub_->smoothing_length();
   const double s = hub_->mutual_smoothing_factor();
-  prepare_supported_pairs<Kernel>(s, h);
+  const SPHHub::NeighbourView pairs = prepare_supported_pairs<Kernel>(s, h);
   SPHGodunov::RelativeSpeedScale relative;
-  const SPHHub::NeighbourView pairs = neighbour_pairs();
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
     const SupportedPairs supported = supported_pairs<Kernel>(ii, i, s, h);
@@ -200,10 +199,11 @@ template <class Kernel> void PairSPHViscousBase::smooth_dynamic_viscosity(const 
   const double s = hub_->mutual_smoothing_factor();
 
   for (int i = 0; i < nall; i++) eta_[i] = 0.0;
+  const SPHHub::ParticleMasses particle_mass = hub_->particle_masses();
   const SPHHub::NeighbourView pairs = neighbour_pairs();
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
-    const double mi = hub_->particle_mass(i);
+    const double mi = particle_mass(i);
     eta_[i] += mi * nu_[i] * kernel.value(0.0, s * h[i]);
     const int *jlist = pairs.firstneigh[i];
     for (int jj = 0; jj < pairs.numneigh[i]; jj++) {
@@ -211,7 +211,7 @@ template <class Kernel> void PairSPHViscousBase::smooth_dynamic_viscosity(const 
       double rsq = 0.0;
       for (int b = 0; b < Kernel::dimension; b++) rsq += (x[i][b] - x[j][b]) * (x[i][b] - x[j][b]);
       const double w = kernel.value(rsq, s * 0.5 * (h[i] + h[j]));
-      eta_[i] += hub_->particle_mass(j) * nu_[j] * w;
+      eta_[i] += particle_mass(j) * nu_[j] * w;
       if (newton_pair || j < nlocal) eta_[j] += mi * nu_[i] * w;
     }
   }

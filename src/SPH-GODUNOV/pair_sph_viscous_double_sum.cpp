@@ -185,9 +185,8 @@ void PairSPHViscousDoubleSum::add_viscous_forces(const Kernel &)
   const auto particle_mass = hub_->particle_masses();
   double **x = atom->x;
 
-  prepare_supported_pairs<Kernel>(s, h);
+  const SPHHub::NeighbourView pairs = prepare_supported_pairs<Kernel>(s, h);
   SPHGodunov::RelativeSpeedScale relative;
-  const SPHHub::NeighbourView pairs = neighbour_pairs();
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
     const double *xi = x[i];

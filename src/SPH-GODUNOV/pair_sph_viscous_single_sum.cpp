@@ -152,9 +152,8 @@ void PairSPHViscousSingleSum::add_viscous_forces(const Kernel &)
     for (int k = 0; k < nall; k++)
       for (int a = 0; a < 6; a++) stress_sums_[k][a] = 0.0;
   }
-  prepare_supported_pairs<Kernel>(s, h);
+  const SPHHub::NeighbourView pairs = prepare_supported_pairs<Kernel>(s, h);
   SPHGodunov::RelativeSpeedScale relative;
-  const SPHHub::NeighbourView pairs = neighbour_pairs();
   for (int ii = 0; ii < pairs.inum; ii++) {
     const int i = pairs.ilist[ii];
     const double mi = particle_mass(i), vol_i = vol[i], h_i = h[i];

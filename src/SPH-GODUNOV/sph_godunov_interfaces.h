@@ -235,6 +235,7 @@ class Hub {
   /// 1/rho, for the styles that asked (request_specific_volume)
   virtual const double *specific_volume() const = 0;
   virtual ParticleMasses particle_masses() const = 0;
+  /// one atom's mass; a loop over atoms takes particle_masses() once instead
   double particle_mass(int i) const { return particle_masses()(i); }
   /// false when no hydrodynamic pair style gives the equation of state
   virtual bool hydrodynamic() const = 0;
