@@ -17,6 +17,7 @@ RESULTS = os.path.join(REPO, "benchmarks", "results")
 # problem: (rows file, what its error is)
 PROBLEMS = {
     "start-up Couette": ("study_couette.jsonl", "rms of v_x in v0, t = 0.05 t_nu"),
+    "Poiseuille (Tait liquid)": ("study_poiseuille.jsonl", "rms of v_x in vmax, t = 0.2 t_nu"),
     "two layers (Fig. 5)": ("study_two_layers.jsonl", "rms of v_x in v0, t = 0.15 t_nu"),
     "sine shear": ("study_sine_shear.jsonl", "rms of v_x in A, 0.3 e-folds"),
     "Sod tube": ("study_sod.jsonl", "L1 of rho over -0.4 < x < 0.4, t = 0.15"),

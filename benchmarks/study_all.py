@@ -1,6 +1,6 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Study (not a test): all the error-against-wall-time studies in one command, the start-up
-Couette flow, the two layers, the sine shear, the Sod tube and the viscous ring, each printing
+Couette flow, the Poiseuille flow, the two layers, the sine shear, the Sod tube and the viscous ring, each printing
 its Markdown tables (rows, ratios at equal time and equal error, orders of convergence) and
 drawing its figure (error against wall time and against resolution; docs/studies.md), then
 the headline of docs/accuracy-cost.md. Running them all takes hours on this machine; --from-rows redraws every
@@ -17,7 +17,7 @@ import sys
 from harness import REPO
 
 BENCHMARKS = os.path.join(REPO, "benchmarks")
-STUDIES = ["study_couette", "study_two_layers", "study_sine_shear", "study_sod", "study_ring"]
+STUDIES = ["study_couette", "study_poiseuille", "study_two_layers", "study_sine_shear", "study_sod", "study_ring"]
 
 
 def main():

@@ -16,6 +16,21 @@ def couette_velocity(y, t, nu, v0=0.1, L=1.0, nterms=200):
     return (v0 * y.reshape(-1) / L + series.sum(axis=0)).reshape(y.shape)
 
 
+def poiseuille_velocity(y, t, nu, vmax=0.1, L=1.0, nterms=201):
+    """Poiseuille flow between plates at rest at y = 0 and L, driven from rest at t = 0 by the
+    body force F = 8 nu vmax/L^2 (Morris, Fox & Zhu 1997, eq. 21, with y from the lower plate):
+    v_x = F y (L - y)/(2 nu) - sum_{m odd} 4 F L^2/(nu pi^3 m^3) sin(m pi y/L)
+    exp(-(m pi/L)^2 nu t), the steady parabola less its sine series decaying (docs/validation.md).
+    The terms fall as 1/m^3: 201 terms leave 3.9e-8 vmax at t = 0 (at 0.05 < y < 0.95) and far less after it."""
+    y = np.asarray(y, dtype=float)
+    F = 8.0 * nu * vmax / L ** 2
+    m = np.arange(1, nterms + 1, 2)[:, None]
+    series = (4.0 * F * L ** 2 / (nu * np.pi ** 3 * m ** 3) * np.exp(-((m * np.pi / L) ** 2) * nu * t)
+              * np.sin(m * np.pi * y.reshape(1, -1) / L))
+    steady = F * y.reshape(-1) * (L - y.reshape(-1)) / (2.0 * nu)
+    return (steady - series.sum(axis=0)).reshape(y.shape)
+
+
 def counter_moving_velocity(y, t, nu, v0=0.1, L=1.0, nterms=200):
     """Counter-moving plates (Sec. 4.3), eq. (33): bottom plate at -v0, top at +v0, fluid at rest
     at t = 0: v_x = v0 (2y/L - 1) + sum_n (1 + (-1)^n) (2 v0/(n pi)) exp(-(n pi/L)^2 nu t)

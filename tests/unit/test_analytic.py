@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from sphgodunov.analytic import (counter_moving_startup, counter_moving_velocity,
-                                 couette_startup, couette_velocity, two_layer_time,
-                                 two_layer_velocity)
+                                 couette_startup, couette_velocity, poiseuille_velocity,
+                                 two_layer_time, two_layer_velocity)
 
 
 def diffusion_residual(velocity, y, t, nu, dy=1e-4, dt=1e-6):
@@ -40,6 +40,25 @@ def test_plate_solutions_start_at_rest(solution):
     # away from the plates to 1.005e-5 (eq. 26) and 9.80e-6 (eq. 33) at y = 0.1 and 0.9, v0 = 0.1
     y = np.linspace(0.1, 0.9, 9)
     assert np.abs(solution(y, 0.0, 1.0, nterms=20000)).max() < 1.1e-5
+
+
+def test_poiseuille_flow_is_driven_from_rest_to_the_parabola():
+    # dv/dt = nu d2v/dy2 + F with F = 8 nu vmax, v = 0 at the plates, at rest at t = 0, the
+    # parabola F y (1 - y)/(2 nu) once steady. Measured: the residual 7.4e-10 by central
+    # differences, the start 3.9e-8 with 201 terms (the terms fall as 1/m^3), the steady
+    # state to 2.8e-17
+    nu, vmax = 0.1, 0.1
+    F = 8.0 * nu * vmax
+    y = np.linspace(0.05, 0.95, 19)
+    dvdt = (poiseuille_velocity(y, 0.4 + 1e-6, nu) - poiseuille_velocity(y, 0.4 - 1e-6, nu)) / 2e-6
+    d2v = (poiseuille_velocity(y + 1e-4, 0.4, nu) - 2.0 * poiseuille_velocity(y, 0.4, nu)
+           + poiseuille_velocity(y - 1e-4, 0.4, nu)) / 1e-8
+    assert np.abs(dvdt - nu * d2v - F).max() < 1e-8
+    assert poiseuille_velocity(np.array([0.0, 1.0]), 0.4, nu) == pytest.approx([0.0, 0.0],
+                                                                                abs=1e-15)
+    assert np.abs(poiseuille_velocity(y, 0.0, nu)).max() < 5e-8
+    steady = F * y * (1.0 - y) / (2.0 * nu)
+    assert np.abs(poiseuille_velocity(y, 50.0 / nu, nu) - steady).max() < 1e-16
 
 
 def test_counter_moving_flow_is_antisymmetric_about_the_midplane():
