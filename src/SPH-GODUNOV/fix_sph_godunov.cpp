@@ -42,20 +42,12 @@ static const char cite_sph_godunov[] =
 
 FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kernel_(KernelKind::Gaussian), cutoff_(0.0), eta_(1.0),
-    mutual_factor_(std::sqrt(2.0)), frozen_groupbit_(0), fixed_h_(0.0), support_lists_(false), margin_(0.05),
-    index_rho_(-1), index_u_(-1), index_h_(-1), sph_force_(nullptr), energy_rate_(nullptr),
-    pressure_(nullptr), sound_speed_(nullptr), specific_volume_(nullptr),
-    specific_volume_requested_(false), time_centring_requested_(false),
-    requester_viscous_(false), lists_(lmp), density_(lmp), gradients_(lmp), state_checks_(lmp),
-    viscous_substeps_(false),
-    in_viscous_stage_(false), density_passes_(0), pair_factor_readers_(0),
-    pressure_source_(nullptr), planner_(nullptr), nmax_(0), nmax_hydro_(0),
-    nmax_specific_volume_(0),
+    mutual_factor_(std::sqrt(2.0)), frozen_groupbit_(0), fixed_h_(0.0), support_lists_(false),
+    margin_(0.05), lists_(lmp), density_(lmp), gradients_(lmp), state_checks_(lmp),
+    state_(lmp, gradients_, lists_), planner_(nullptr),
     comm_stage_(CommStage::DensityAndSmoothing), list_(nullptr), half_list_(nullptr),
-    half_request_(nullptr), created_atoms_(0), centring_dt_(0.0)
+    half_request_(nullptr), created_atoms_(0)
 {
-  std::fill(std::begin(local_scales_), std::end(local_scales_),
-            std::numeric_limits<double>::infinity());
   if (lmp->citeme) lmp->citeme->add(cite_sph_godunov);
   if (igroup != 0) error->all(FLERR, "Fix sph/godunov must use group all, not {}", arg[1]);
 
@@ -131,6 +123,7 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
   density_.configure(
       {kernel_, cutoff_, eta_, mutual_factor_, htol, hiter_max, hcap, fixed_h_, margin_});
   lists_.configure(cutoff_, mutual_factor_, kernel_support(), margin_);
+  state_.configure({kernel_, cutoff_, mutual_factor_, fixed_h_, support_lists_});
 
   if (support_lists_) {
     force_reneighbor = 1;    // a smoothing length that outgrows its list asks for a new one
@@ -152,18 +145,6 @@ FixSPHGodunov::FixSPHGodunov(LAMMPS *lmp, int narg, char **arg) :
 
 /* ---------------------------------------------------------------------- */
 
-FixSPHGodunov::~FixSPHGodunov()
-{
-  // the fix property/atom with the state stays defined: its per-atom data outlive this fix
-  memory->destroy(sph_force_);
-  memory->destroy(energy_rate_);
-  memory->destroy(pressure_);
-  memory->destroy(sound_speed_);
-  memory->destroy(specific_volume_);
-}
-
-/* ---------------------------------------------------------------------- */
-
 int FixSPHGodunov::setmask()
 {
   return PRE_FORCE | PRE_REVERSE | (support_lists_ ? PRE_EXCHANGE | POST_NEIGHBOR : 0);
@@ -173,6 +154,7 @@ int FixSPHGodunov::setmask()
    the state lives in a fix property/atom, so that `set`, `dump custom`,
    atom-style variables and restart files see d_rho, d_u and d_h; its ID is
    the same for every hub, so that read_restart hands it to a hub of any ID
+   (and it stays defined after this fix: its per-atom data outlive it)
 ------------------------------------------------------------------------- */
 
 void FixSPHGodunov::post_constructor()
@@ -195,42 +177,21 @@ void FixSPHGodunov::post_constructor()
 void FixSPHGodunov::update_state()
 {
   int flag, cols;
-  index_rho_ = atom->find_custom("rho", flag, cols);
-  index_u_ = atom->find_custom("u", flag, cols);
-  index_h_ = atom->find_custom("h", flag, cols);
-  if (index_rho_ < 0 || index_u_ < 0 || index_h_ < 0)
+  const int irho = atom->find_custom("rho", flag, cols);
+  const int iu = atom->find_custom("u", flag, cols);
+  const int ih = atom->find_custom("h", flag, cols);
+  if (irho < 0 || iu < 0 || ih < 0)
     error->all(FLERR, "Fix sph/godunov: per-atom properties d_rho, d_u, d_h are missing");
+  state_.set_state_columns(irho, iu, ih);
 }
 
-double *FixSPHGodunov::density() const
+void *FixSPHGodunov::extract(const char *name, int &dim)
 {
-  return atom->dvector[index_rho_];
-}
-
-double *FixSPHGodunov::internal_energy() const
-{
-  return atom->dvector[index_u_];
-}
-
-double *FixSPHGodunov::smoothing_length() const
-{
-  return atom->dvector[index_h_];
+  dim = 0;
+  return strcmp(name, SPHHubState::EXTRACT_NAME) == 0 ? &state_ : nullptr;
 }
 
 /* ---------------------------------------------------------------------- */
-
-void FixSPHGodunov::request_velocity_gradient(SPHHub::GradientForm form, const char *requester)
-{
-  gradients_.request_velocity_gradient(form, requester, requester_viscous_);
-}
-
-void FixSPHGodunov::set_pressure_source(SPHHub::PressureSource *source, const char *requester)
-{
-  if (pressure_source_ && pressure_source_ != source)
-    error->all(FLERR, "{}: another hydrodynamic pair style in force already gives fix "
-               "sph/godunov its equation of state; use one of them", requester);
-  pressure_source_ = source;
-}
 
 /* ---------------------------------------------------------------------- */
 
@@ -264,19 +225,15 @@ void FixSPHGodunov::init()
 
 void FixSPHGodunov::collect_requests()
 {
-  gradients_.clear_requests();
-  specific_volume_requested_ = false;
-  time_centring_requested_ = false;
-  pressure_source_ = nullptr;
-  pair_factor_readers_ = 0;
+  state_.clear_requests();
   viscous_styles_.clear();
   int clients = 0;
   for (Pair *style : SPHHub::pair_styles_in_force(force))
     if (auto client = dynamic_cast<SPHHub::Client *>(style)) {
       client->check_type_pairs();
-      requester_viscous_ = client->viscous();
-      client->add_requests(*this);
-      requester_viscous_ = false;
+      state_.set_requester_viscous(client->viscous());
+      client->add_requests(state_);
+      state_.set_requester_viscous(false);
       if (client->viscous()) viscous_styles_.push_back(style);
       ++clients;
     }
@@ -287,7 +244,6 @@ void FixSPHGodunov::collect_requests()
 
   frozen_groupbit_ = 0;
   planner_ = nullptr;
-  limiters_.clear();
   boundaries_.clear();
   for (Fix *fix : modify->get_fix_list()) {
     if (auto boundary = dynamic_cast<SPHHub::BoundaryVelocity *>(fix))
@@ -295,7 +251,6 @@ void FixSPHGodunov::collect_requests()
     int dim = 0;
     auto frozen = static_cast<int *>(fix->extract("sph_godunov_frozen_state", dim));
     if (frozen && *frozen) frozen_groupbit_ |= fix->groupbit;
-    if (auto limiter = dynamic_cast<SPHHub::StepLimiter *>(fix)) limiters_.push_back(limiter);
     if (auto planner = dynamic_cast<SPHHub::StepPlanner *>(fix)) {
       if (!planner_) planner_ = planner;
     } else if (fix->time_integrate && !utils::strmatch(fix->style, "^sph/godunov/") &&
@@ -316,9 +271,15 @@ void FixSPHGodunov::collect_requests()
                        "atom types {} {}, which would add the viscosity twice; give each type "
                        "pair one viscous style (pair_coeff ... NULL types, or one style alone)",
                        force->pair_style, i, j);
-  viscous_substeps_ = planner_ && planner_->substeps_viscosity();
-  gradients_.set_viscous_substeps(viscous_substeps_);
-  if (viscous_substeps_ && viscous_styles_.empty())
+  SPHHub::PressureSource *source = state_.pressure_source();
+  state_.set_evolves_internal_energy(!source || source->uses_internal_energy());
+  state_.set_viscous_substeps(planner_ && planner_->substeps_viscosity());
+  gradients_.set_viscous_substeps(state_.viscous_substeps());
+  if (planner_)
+    planner_->set_viscous_stage([this](double **stage_force, double *stage_energy_rate) {
+      evaluate_viscous_rates(stage_force, stage_energy_rate);
+    });
+  if (state_.viscous_substeps() && viscous_styles_.empty())
     error->all(FLERR, "Fix sph/godunov/integrate rkl2 substeps the viscous forces, but pair style "
                "{} has no viscous style (sph/viscous/double-sum or sph/viscous/single-sum); "
                "drop rkl2", force->pair_style);
@@ -395,10 +356,10 @@ void FixSPHGodunov::setup_pre_force(int vflag)
   MPI_Allreduce(&created_atoms_, &created, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   created_atoms_ = 0;
   state_checks_.warn_of_unset_internal_energy(created, internal_energy(), smoothing_length(),
-                                              pressure_source_ &&
-                                                  pressure_source_->uses_internal_energy());
+                                              reads_internal_energy());
   pre_force(vflag);
-  if (time_centring_requested_ && planner_) centring_dt_ = planner_->plan_first_step(*this);
+  if (state_.time_centring_requested() && planner_)
+    state_.set_centring_timestep(planner_->plan_first_step(state_));
 }
 
 /* ----------------------------------------------------------------------
@@ -407,33 +368,31 @@ void FixSPHGodunov::setup_pre_force(int vflag)
 
 void FixSPHGodunov::pre_force(int)
 {
-  grow_work_arrays();
-  state_checks_.check(internal_energy(),
-                      pressure_source_ && pressure_source_->uses_internal_energy());
+  state_.grow();
+  gradients_.grow(atom->nmax);
+  vector_atom = state_.energy_rate();
+  state_checks_.check(internal_energy(), reads_internal_energy());
   const int dim = domain->dimension;
   const int nall = atom->nlocal + atom->nghost;
 
   density_.compute(density_pass());
-  ++density_passes_;
+  state_.count_density_pass();
   if (support_lists_ && lists_.rebuild_needed(density_.statistics().near_reach))
     next_reneighbor = update->ntimestep + 1;
   comm_stage_ = CommStage::DensityAndSmoothing;
-  comm->forward_comm(this, pressure_source_ ? 3 : 2);
+  comm->forward_comm(this, state_.pressure_source() ? 3 : 2);
 
   if (!boundaries_.empty()) update_boundary_velocities(true);
 
-  if (pressure_source_)
-    pressure_source_->pressure_and_sound_speed(nall, density(), internal_energy(), pressure_,
-                                               sound_speed_);
-  if (specific_volume_requested_) {
-    const double *rho = density();
-    for (int i = 0; i < nall; ++i) specific_volume_[i] = 1.0 / rho[i];
-  }
+  if (SPHHub::PressureSource *source = state_.pressure_source())
+    source->pressure_and_sound_speed(nall, density(), internal_energy(), state_.pressure(),
+                                     state_.sound_speed());
+  state_.update_specific_volume(nall);
 
   if (gradients_.in_force_pass()) {
     const bool over_kept_pairs = gradients_over_kept_pairs();
     gradients_.compute_force_pass(kernel_, dim, gradient_fields(),
-                                  over_kept_pairs ? &kept_pairs_ : nullptr,
+                                  over_kept_pairs ? &state_.kept_pairs() : nullptr,
                                   density_.kept_gradient_factors());
     if (over_kept_pairs && force->newton_pair) {
       comm_stage_ = CommStage::GradientSums;
@@ -443,26 +402,15 @@ void FixSPHGodunov::pre_force(int)
     comm->forward_comm(this, gradients_.force_pass_components());
   }
 
-  clear_pair_outputs();
+  state_.clear_pair_outputs();
 }
 
-/// zero what the pair styles add to (SPH force, de/dt, owned + ghost) and the stability scales
-void FixSPHGodunov::clear_pair_outputs()
-{
-  const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; ++i) {
-    energy_rate_[i] = 0.0;
-    sph_force_[i][0] = sph_force_[i][1] = sph_force_[i][2] = 0.0;
-  }
-  std::fill(std::begin(local_scales_), std::end(local_scales_),
-            std::numeric_limits<double>::infinity());
-}
 
 /// hfixed, with pair styles that read the kept pairs, and a gradient of no correction: the
 /// gradient pass walks the density pass's kept pairs, each once
 bool FixSPHGodunov::gradients_over_kept_pairs() const
 {
-  return fixed_h_ > 0.0 && pair_factor_readers_ > 0 && gradients_.sums_over_kept_pairs();
+  return fixed_h_ > 0.0 && state_.pair_factor_readers() > 0 && gradients_.sums_over_kept_pairs();
 }
 
 /// what the density pass reads: with hfixed the half list, and the kept pairs to fill where
@@ -479,8 +427,8 @@ SPHDensity::Pass FixSPHGodunov::density_pass()
           fixed ? SPHHub::NeighbourView{half_list_->inum, half_list_->ilist, half_list_->numneigh,
                                 half_list_->firstneigh}
                 : SPHHub::NeighbourView{0, nullptr, nullptr, nullptr},
-          fixed && pair_factor_readers_ > 0 ? &kept_pairs_ : nullptr,
-          density_passes_ + 1,
+          fixed && state_.pair_factor_readers() > 0 ? &state_.kept_pairs() : nullptr,
+          state_.density_passes() + 1,
           gradients_over_kept_pairs(),
           [this]() {
             comm_stage_ = CommStage::DensitySums;
@@ -490,7 +438,8 @@ SPHDensity::Pass FixSPHGodunov::density_pass()
 
 SPHGradients::Fields FixSPHGodunov::gradient_fields() const
 {
-  return {density(), smoothing_length(), pressure_, particle_masses(), full_neighbours()};
+  return {density(), smoothing_length(), state_.pressure(), state_.particle_masses(),
+          full_neighbours()};
 }
 
 /// boundary particles take their velocity from the fluid's (owned), then every ghost its owner's
@@ -515,23 +464,15 @@ void FixSPHGodunov::evaluate_viscous_rates(double **stage_force, double *stage_e
   if (!boundaries_.empty()) update_boundary_velocities(false);
   if (gradients_.velocity_requested()) {
     gradients_.compute_stage_velocity_gradient(kernel_, domain->dimension, gradient_fields(),
-                                               density_passes_);
+                                               state_.density_passes());
     comm_stage_ = CommStage::VelocityGradient;
     comm->forward_comm(this, SPHGradients::VELOCITY_COMPONENTS);
   }
   // the viscous styles add to what sph_force() and energy_rate() point at: the caller's
-  std::swap(sph_force_, stage_force);
-  std::swap(energy_rate_, stage_energy_rate);
-  for (int i = 0; i < nall; ++i) {
-    energy_rate_[i] = 0.0;
-    sph_force_[i][0] = sph_force_[i][1] = sph_force_[i][2] = 0.0;
-  }
-  in_viscous_stage_ = true;
+  state_.begin_viscous_stage(stage_force, stage_energy_rate);
   for (Pair *style : viscous_styles_) style->compute(0, 0);
-  in_viscous_stage_ = false;
   if (force->newton_pair) comm->reverse_comm(this);
-  std::swap(sph_force_, stage_force);
-  std::swap(energy_rate_, stage_energy_rate);
+  state_.end_viscous_stage(stage_force, stage_energy_rate);
 }
 
 /* ----------------------------------------------------------------------
@@ -550,51 +491,12 @@ void FixSPHGodunov::pre_reverse(int, int)
 {
   if (force->newton_pair) comm->reverse_comm(this);
   double **f = atom->f;
+  double **sph_force = state_.sph_force();
   for (int i = 0; i < atom->nlocal; ++i)
-    for (int a = 0; a < 3; ++a) f[i][a] += sph_force_[i][a];
-}
-
-void FixSPHGodunov::grow_work_arrays()
-{
-  const int nmax = atom->nmax;
-  if (nmax > nmax_) {
-    nmax_ = nmax;
-    memory->grow(energy_rate_, nmax_, "sphgodunov:energy_rate");
-    memory->grow(sph_force_, nmax_, 3, "sphgodunov:sph_force");
-    vector_atom = energy_rate_;
-  }
-  gradients_.grow(nmax);
-  if (pressure_source_ && nmax > nmax_hydro_) {
-    nmax_hydro_ = nmax;
-    memory->grow(pressure_, nmax_hydro_, "sphgodunov:pressure");
-    memory->grow(sound_speed_, nmax_hydro_, "sphgodunov:sound_speed");
-  }
-  if (specific_volume_requested_ && nmax > nmax_specific_volume_) {
-    nmax_specific_volume_ = nmax;
-    memory->grow(specific_volume_, nmax_specific_volume_, "sphgodunov:specific_volume");
-  }
+    for (int a = 0; a < 3; ++a) f[i][a] += sph_force[i][a];
 }
 
 /* ---------------------------------------------------------------------- */
-
-SPHHub::StabilityScales FixSPHGodunov::stability_scales() const
-{
-  // the effects' limits at the current positions join the pair styles' reports
-  double local[static_cast<int>(SPHHub::ScaleKind::Count)];
-  std::copy(std::begin(local_scales_), std::end(local_scales_), local);
-  double &effect = local[static_cast<int>(SPHHub::ScaleKind::Effect)];
-  for (SPHHub::StepLimiter *limiter : limiters_)
-    effect = std::min(effect, limiter->local_step_limit());
-  SPHHub::StabilityScales global;
-  MPI_Allreduce(local, global.by_kind, static_cast<int>(SPHHub::ScaleKind::Count), MPI_DOUBLE,
-                MPI_MIN, world);
-  return global;
-}
-
-double FixSPHGodunov::centring_timestep() const
-{
-  return centring_dt_ > 0.0 ? centring_dt_ : update->dt;
-}
 
 /* ----------------------------------------------------------------------
    [1] total internal energy sum m u, [2] most smoothing-length passes of an
@@ -617,7 +519,7 @@ double FixSPHGodunov::compute_vector(int n)
     case 0: {
       const double *u = internal_energy();
       double local = 0.0, total = 0.0;
-      for (int i = 0; i < atom->nlocal; ++i) local += particle_mass(i) * u[i];
+      for (int i = 0; i < atom->nlocal; ++i) local += state_.particle_mass(i) * u[i];
       MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, world);
       return total;
     }
@@ -644,10 +546,11 @@ int FixSPHGodunov::pack_forward_comm(int n, int *list, double *buf, int pbc_flag
     const double *rho = density();
     const double *h = smoothing_length();
     const double *u = internal_energy();
+    const bool hydro = state_.hydrodynamic();
     for (int k = 0; k < n; ++k) {
       buf[m++] = rho[list[k]];
       buf[m++] = h[list[k]];
-      if (pressure_source_) buf[m++] = u[list[k]];
+      if (hydro) buf[m++] = u[list[k]];
     }
   } else if (comm_stage_ == CommStage::Velocity) {
     // an image across a sheared periodic boundary (fix deform remap v) moves with the box's
@@ -666,13 +569,8 @@ int FixSPHGodunov::pack_forward_comm(int n, int *list, double *buf, int pbc_flag
       const bool moves = sheared && (mask[list[k]] & domain->deform_groupbit);
       for (int a = 0; a < 3; ++a) buf[m++] = v[list[k]][a] + (moves ? shift[a] : 0.0);
     }
-  } else if (comm_stage_ == CommStage::VelocityGradient) {
-    double **grad_v = gradients_.velocity_gradient();
-    for (int k = 0; k < n; ++k)
-      for (int c = 0; c < SPHGradients::VELOCITY_COMPONENTS; ++c) buf[m++] = grad_v[list[k]][c];
   } else {
-    for (int k = 0; k < n; ++k)
-      gradients_.visit_force_pass(list[k], [&](double &g) { buf[m++] = g; });
+    m = gradients_.pack_forward(comm_stage_ == CommStage::VelocityGradient, n, list, buf);
   }
   return m;
 }
@@ -685,42 +583,32 @@ void FixSPHGodunov::unpack_forward_comm(int n, int first, double *buf)
     double *rho = density();
     double *h = smoothing_length();
     double *u = internal_energy();
+    const bool hydro = state_.hydrodynamic();
     for (int i = first; i < last; ++i) {
       rho[i] = buf[m++];
       h[i] = buf[m++];
-      if (pressure_source_) u[i] = buf[m++];
+      if (hydro) u[i] = buf[m++];
     }
   } else if (comm_stage_ == CommStage::Velocity) {
     double **v = atom->v;
     for (int i = first; i < last; ++i)
       for (int a = 0; a < 3; ++a) v[i][a] = buf[m++];
-  } else if (comm_stage_ == CommStage::VelocityGradient) {
-    double **grad_v = gradients_.velocity_gradient();
-    for (int i = first; i < last; ++i)
-      for (int c = 0; c < SPHGradients::VELOCITY_COMPONENTS; ++c) grad_v[i][c] = buf[m++];
   } else {
-    for (int i = first; i < last; ++i)
-      gradients_.visit_force_pass(i, [&](double &g) { g = buf[m++]; });
+    gradients_.unpack_forward(comm_stage_ == CommStage::VelocityGradient, n, first, buf);
   }
 }
 
 int FixSPHGodunov::pack_reverse_comm(int n, int first, double *buf)
 {
+  if (comm_stage_ == CommStage::DensitySums) return density_.pack_sums(n, first, buf);
+  if (comm_stage_ == CommStage::GradientSums) return gradients_.pack_reverse(n, first, buf);
   int m = 0;
-  if (comm_stage_ == CommStage::DensitySums) {
-    const double *sum = density_.density_sums();
-    for (int i = first; i < first + n; ++i) buf[m++] = sum[i];
-    return m;
-  }
-  if (comm_stage_ == CommStage::GradientSums) {
-    for (int i = first; i < first + n; ++i)
-      gradients_.visit_force_pass(i, [&](double &g) { buf[m++] = g; });
-    return m;
-  }
   const bool sheared = domain->deform_vremap;
+  double **sph_force = state_.sph_force();
+  const double *energy_rate = state_.energy_rate();
   for (int i = first; i < first + n; ++i) {
-    for (int a = 0; a < 3; ++a) buf[m++] = sph_force_[i][a];
-    buf[m++] = energy_rate_[i];
+    for (int a = 0; a < 3; ++a) buf[m++] = sph_force[i][a];
+    buf[m++] = energy_rate[i];
     if (sheared)
       for (int a = 0; a < 3; ++a) buf[m++] = atom->v[i][a];
   }
@@ -729,32 +617,26 @@ int FixSPHGodunov::pack_reverse_comm(int n, int first, double *buf)
 
 void FixSPHGodunov::unpack_reverse_comm(int n, int *list, double *buf)
 {
+  if (comm_stage_ == CommStage::DensitySums) return density_.unpack_sums(n, list, buf);
+  if (comm_stage_ == CommStage::GradientSums) return gradients_.unpack_reverse(n, list, buf);
   int m = 0;
-  if (comm_stage_ == CommStage::DensitySums) {
-    double *sum = density_.density_sums();
-    for (int k = 0; k < n; ++k) sum[list[k]] += buf[m++];
-    return;
-  }
-  if (comm_stage_ == CommStage::GradientSums) {
-    for (int k = 0; k < n; ++k)
-      gradients_.visit_force_pass(list[k], [&](double &g) { g += buf[m++]; });
-    return;
-  }
   // de/dt is the rate of e = u + v^2/2 in the frame of the velocities the pair styles read; an
   // image across a sheared periodic boundary (fix deform remap v) moves at v + dv, so its
   // de/dt is that of a frame moving at dv: the owner's is de/dt - dv . f/m (docs/design.md)
   const bool sheared = domain->deform_vremap;
+  double **sph_force = state_.sph_force();
+  double *energy_rate = state_.energy_rate();
   for (int k = 0; k < n; ++k) {
     const int i = list[k];
     const double *force = buf + m;
-    for (int a = 0; a < 3; ++a) sph_force_[i][a] += force[a];
+    for (int a = 0; a < 3; ++a) sph_force[i][a] += force[a];
     double rate = buf[m + 3];
     m += 4;
     if (sheared) {
-      const double inv_mass = 1.0 / particle_mass(i);
+      const double inv_mass = 1.0 / state_.particle_mass(i);
       for (int a = 0; a < 3; ++a) rate -= (buf[m++] - atom->v[i][a]) * force[a] * inv_mass;
     }
-    energy_rate_[i] += rate;
+    energy_rate[i] += rate;
   }
 }
 
@@ -762,10 +644,5 @@ void FixSPHGodunov::unpack_reverse_comm(int n, int *list, double *buf)
 
 double FixSPHGodunov::memory_usage()
 {
-  return (4.0 * nmax_ + 2.0 * nmax_hydro_ + nmax_specific_volume_) *
-      sizeof(double) +
-      kept_pairs_.first.capacity() * sizeof(std::size_t) +
-      kept_pairs_.index.capacity() * sizeof(int) +
-      (kept_pairs_.fi.capacity() + kept_pairs_.fj.capacity()) * sizeof(double) +
-      density_.memory_usage() + gradients_.memory_usage();
+  return state_.memory_usage() + density_.memory_usage() + gradients_.memory_usage();
 }

@@ -25,24 +25,22 @@ FixStyle(sph/godunov,FixSPHGodunov);
 #ifndef LMP_FIX_SPH_GODUNOV_H
 #define LMP_FIX_SPH_GODUNOV_H
 
-#include "atom.h"
 #include "fix.h"
 
-#include <algorithm>
 #include <vector>
-#include "sph_godunov_interfaces.h"
 #include "sph_density.h"
+#include "sph_godunov_interfaces.h"
 #include "sph_gradients.h"
+#include "sph_hub_state.h"
 #include "sph_kernel.h"
 #include "sph_state_checks.h"
 #include "sph_support_lists.h"
 
 namespace LAMMPS_NS {
 
-class FixSPHGodunov final : public Fix, public SPHHub::Hub, public SPHHub::Requests {
+class FixSPHGodunov : public Fix {
  public:
   FixSPHGodunov(class LAMMPS *, int, char **);
-  ~FixSPHGodunov() override;
   int setmask() override;
   void post_constructor() override;
   void init() override;
@@ -57,6 +55,8 @@ class FixSPHGodunov final : public Fix, public SPHHub::Hub, public SPHHub::Reque
   void pre_reverse(int, int) override;
   void set_arrays(int) override;
   double compute_vector(int) override;
+  /// SPHHubState::EXTRACT_NAME: the state the other styles read (SPHHub::find_hub)
+  void *extract(const char *, int &) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
   int pack_reverse_comm(int, int, double *) override;
@@ -66,66 +66,6 @@ class FixSPHGodunov final : public Fix, public SPHHub::Hub, public SPHHub::Reque
   /// ID of the fix property/atom that holds d_rho, d_u, d_h: one name for every hub, so that
   /// a restart file gives its state to a hub of any ID
   static constexpr const char *STATE_FIX_ID = "SPH_GODUNOV_STATE";
-
-  // ---- SPHHub::Hub: what the other styles of the package read --------------------------
-  double *density() const override;
-  double *internal_energy() const override;
-  double *smoothing_length() const override;
-  double **sph_force() const override { return sph_force_; }
-  double *energy_rate() const override { return energy_rate_; }
-  double **velocity_gradient() const override { return gradients_.velocity_gradient(); }
-  double **density_gradient() const override { return gradients_.density_gradient(); }
-  double **pressure_gradient() const override { return gradients_.pressure_gradient(); }
-  double *pressure() const override { return pressure_; }
-  double *sound_speed() const override { return sound_speed_; }
-  const double *specific_volume() const override { return specific_volume_; }
-  SPHHub::ParticleMasses particle_masses() const override
-  {
-    return {atom->rmass, atom->mass, atom->type};
-  }
-  bool hydrodynamic() const override { return pressure_source_ != nullptr; }
-  bool evolves_internal_energy() const override
-  {
-    return !pressure_source_ || pressure_source_->uses_internal_energy();
-  }
-  SPHGodunov::KernelKind kernel() const override { return kernel_; }
-  double cutoff() const override { return cutoff_; }
-  bool support_lists() const override { return support_lists_; }
-  SPHHub::NeighbourView half_neighbours() const override { return lists_.half(); }
-  double mutual_smoothing_factor() const override { return mutual_factor_; }
-  bool uniform_smoothing_length() const override { return fixed_h_ > 0.0; }
-  /// two readers, or the rkl2 stages, or hfixed (whose density pass fills them)
-  bool keeps_pair_factors() const override
-  {
-    return pair_factor_readers_ > 1 || viscous_substeps_ ||
-        (fixed_h_ > 0.0 && pair_factor_readers_ > 0);
-  }
-  SPHHub::KeptPairs &kept_pairs() override { return kept_pairs_; }
-  void report_timescale(SPHHub::ScaleKind kind, double scale) override
-  {
-    double &least = local_scales_[static_cast<int>(kind)];
-    least = std::min(least, scale);
-  }
-  SPHHub::StabilityScales stability_scales() const override;
-  /// the length of the last step the integrator took, the step it plans for its first one,
-  /// or update->dt without an integrator
-  double centring_timestep() const override;
-  void set_centring_timestep(double dt) override { centring_dt_ = dt; }
-  bigint density_passes() const override { return density_passes_; }
-  bool defers_viscous_forces() const override { return viscous_substeps_ && !in_viscous_stage_; }
-  /// forward v, the velocity gradient when asked for (forwarded), the viscous pair styles,
-  /// reverse comm
-  void evaluate_viscous_rates(double **stage_force, double *stage_energy_rate) override;
-  void clear_pair_outputs() override;
-
-  // ---- SPHHub::Requests, made from SPHHub::Client::add_requests while the hub initialises --
-  void request_velocity_gradient(SPHHub::GradientForm, const char *requester) override;
-  void request_density_gradient() override { gradients_.request_density_gradient(); }
-  void request_pressure_gradient() override { gradients_.request_pressure_gradient(); }
-  void request_specific_volume() override { specific_volume_requested_ = true; }
-  void request_time_centring() override { time_centring_requested_ = true; }
-  void set_pressure_source(SPHHub::PressureSource *, const char *requester) override;
-  void request_pair_factors() override { ++pair_factor_readers_; }
 
  private:
   enum class CommStage {
@@ -141,42 +81,30 @@ class FixSPHGodunov final : public Fix, public SPHHub::Hub, public SPHHub::Reque
   bool support_lists_;     // lists support: size-based lists that follow each atom's support
   double margin_;          // lists support: W = (1 + margin) s h mutual
 
-  int index_rho_, index_u_, index_h_;
-
-  double **sph_force_;
-  double *energy_rate_;
-  double *pressure_, *sound_speed_;
-  double *specific_volume_;
-  bool specific_volume_requested_;
-  bool time_centring_requested_;
-  bool requester_viscous_;     // collect_requests: the client asking is viscous
   SPHSupportLists lists_;      // the list unit (lists support): radii, trimmed lists
   SPHDensity density_;         // the density unit: rho and h of every pass, its statistics
   SPHGradients gradients_;     // the gradient unit: G, grad rho, grad p and their passes
   SPHStateChecks state_checks_;    // the checks of the state the passes read
-  bool viscous_substeps_;      // the integrator substeps the viscous styles
-  bool in_viscous_stage_;      // inside evaluate_viscous_rates
-  bigint density_passes_;      // density passes so far (density_passes())
+  SPHHubState state_;          // what the other styles read (fields, buffers, requests)
   std::vector<class Pair *> viscous_styles_;    // the viscous pair styles in force
-  int pair_factor_readers_;    // the styles that read pair factors (request_pair_factors)
-  SPHHub::KeptPairs kept_pairs_;
-  SPHHub::PressureSource *pressure_source_;
   SPHHub::StepPlanner *planner_;
-  std::vector<SPHHub::StepLimiter *> limiters_;
   std::vector<SPHHub::BoundaryVelocity *> boundaries_;
-  int nmax_;
-  int nmax_hydro_, nmax_specific_volume_;
   CommStage comm_stage_;
   class NeighList *list_;
   class NeighList *half_list_;    // hfixed: the half list of the density sum
   class NeighRequest *half_request_;    // hfixed: its request, which init_list tells apart
-
-  double local_scales_[static_cast<int>(SPHHub::ScaleKind::Count)];    // this rank's minima
   bigint created_atoms_;         // atoms created on this rank since the last run
-  double centring_dt_;           // 0 until the integrator plans or takes a step
+
+  // the fields the passes read and write, from the state
+  double *density() const { return state_.density(); }
+  double *internal_energy() const { return state_.internal_energy(); }
+  double *smoothing_length() const { return state_.smoothing_length(); }
+  bool reads_internal_energy() const
+  {
+    return state_.pressure_source() && state_.pressure_source()->uses_internal_energy();
+  }
 
   void collect_requests();
-  void grow_work_arrays();
   void update_state();
   double kernel_support() const;
   SPHHub::NeighbourView full_neighbours() const;
@@ -184,6 +112,10 @@ class FixSPHGodunov final : public Fix, public SPHHub::Hub, public SPHHub::Reque
   SPHDensity::Pass density_pass();
   SPHGradients::Fields gradient_fields() const;
   void update_boundary_velocities(bool refresh);
+  /// the viscous styles' forces and de/dt at the current v, x, rho and h held fixed: forward
+  /// v, the velocity gradient when asked for (forwarded), the viscous pair styles, reverse
+  /// comm; the results (owned atoms) in the integrator's stage_force and stage_energy_rate
+  void evaluate_viscous_rates(double **stage_force, double *stage_energy_rate);
 };
 
 }    // namespace LAMMPS_NS

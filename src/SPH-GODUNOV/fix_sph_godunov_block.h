@@ -49,7 +49,7 @@ class FixSPHGodunovBlock : public Fix,
     int index = -1;
   };
   Component velocity_[3];
-  SPHHub::Hub *hub_;
+  class SPHHubState *hub_;
   int frozen_density_;    // 1: the hub keeps the block's d_rho and d_h (density fixed)
   bool noslip_;           // wall noslip: v = 2 v_prescribed - the fluid's kernel average
   int boundary_groupbit_;    // the atoms of every block: not fluid

@@ -48,7 +48,7 @@ class FixSPHGodunovGravity : public Fix, public SPHHub::StepLimiter {
   double potential_local_;  // sum m phi of the owned atoms at the last force evaluation
   int inside_local_;        // owned atoms inside the accretion radius at the last evaluation
   double tally_[NTALLY];
-  SPHHub::Hub *hub_;    // optional: h for the step limit, u for the energy tally
+  class SPHHubState *hub_;    // optional: h for the step limit, u for the energy tally
 
   /// displacement from the mass, its squared length (softened) and the potential there
   double offset(const double *x, double d[3]) const;

@@ -4,6 +4,7 @@
 #include "fix_sph_godunov_integrate.h"
 
 
+#include "sph_hub_state.h"
 #include "sph_rkl2.h"
 
 #include "atom.h"
@@ -108,6 +109,9 @@ int FixSPHGodunovIntegrate::setmask()
 void FixSPHGodunovIntegrate::init()
 {
   hub_ = &SPHHub::find_hub(lmp, "Fix sph/godunov/integrate");
+  limiters_.clear();
+  for (Fix *fix : modify->get_fix_list())
+    if (auto limiter = dynamic_cast<SPHHub::StepLimiter *>(fix)) limiters_.push_back(limiter);
   // the step is this fix's alone
   for (Fix *fix : modify->get_fix_list())
     if (utils::strmatch(fix->style, "^dt/reset"))
@@ -180,7 +184,7 @@ void FixSPHGodunovIntegrate::init()
   // after a force evaluation (an earlier run), the plan from its scales, so that the timestep
   // LAMMPS prints at the run's start is the one taken
   if (adapt_ && hub_->density_passes() > 0) {
-    const double dt = planned_step(hub_->stability_scales());
+    const double dt = planned_step(hub_->stability_scales(effect_limit()));
     if (dt > 0.0 && std::isfinite(dt)) apply_timestep(dt);
   }
 }
@@ -293,7 +297,7 @@ void FixSPHGodunovIntegrate::advance_viscous_stages(double dt, int stages)
   }
   double **fv = stage_force_;
   const double *dedt = stage_energy_rate_;
-  hub_->evaluate_viscous_rates(stage_force_, stage_energy_rate_);
+  viscous_stage_(stage_force_, stage_energy_rate_);
   const double first = SPHGodunov::rkl2_stage(stages, 1).mu_tilde * dt;
   const SPHHub::ParticleMasses particle_mass = hub_->particle_masses();
   for (int i = 0; i < nlocal; i++) {
@@ -310,7 +314,7 @@ void FixSPHGodunovIntegrate::advance_viscous_stages(double dt, int stages)
   }
 
   for (int j = 2; j <= stages; j++) {
-    hub_->evaluate_viscous_rates(stage_force_, stage_energy_rate_);
+    viscous_stage_(stage_force_, stage_energy_rate_);
     const SPHGodunov::RKL2Stage c = SPHGodunov::rkl2_stage(stages, j);
     const double start_share = 1.0 - c.mu - c.nu;
     for (int i = 0; i < nlocal; i++) {
@@ -429,7 +433,7 @@ double FixSPHGodunovIntegrate::planned_step(const SPHHub::StabilityScales &scale
    sub-styles of a hybrid add to, is restored after it
 ------------------------------------------------------------------------- */
 
-double FixSPHGodunovIntegrate::plan_first_step(SPHHub::Hub &hub)
+double FixSPHGodunovIntegrate::plan_first_step(SPHHubState &hub)
 {
   if (last_dt_ > 0.0) return last_dt_;
   const int nall = atom->nlocal + atom->nghost;
@@ -437,11 +441,18 @@ double FixSPHGodunovIntegrate::plan_first_step(SPHHub::Hub &hub)
   for (int i = 0; i < nall; ++i)
     for (int a = 0; a < 3; ++a) saved_force[3 * i + a] = atom->f[i][a];
   force->pair->compute(0, 0);
-  const double dt = planned_step(hub.stability_scales());
+  const double dt = planned_step(hub.stability_scales(effect_limit()));
   for (int i = 0; i < nall; ++i)
     for (int a = 0; a < 3; ++a) atom->f[i][a] = saved_force[3 * i + a];
   hub.clear_pair_outputs();
   return dt;
+}
+
+double FixSPHGodunovIntegrate::effect_limit() const
+{
+  double limit = std::numeric_limits<double>::infinity();
+  for (SPHHub::StepLimiter *limiter : limiters_) limit = std::min(limit, limiter->local_step_limit());
+  return limit;
 }
 
 double FixSPHGodunovIntegrate::current_time() const
@@ -456,7 +467,7 @@ double FixSPHGodunovIntegrate::current_time() const
 
 void FixSPHGodunovIntegrate::set_timestep()
 {
-  const SPHHub::StabilityScales scales = hub_->stability_scales();
+  const SPHHub::StabilityScales scales = hub_->stability_scales(effect_limit());
   dt_viscous_ = cvisc_ * scales[SPHHub::ScaleKind::Parabolic];
   dt_signal_ = ccfl_ * scales[SPHHub::ScaleKind::Signal];
   dt_relative_ = ccfl_ * scales[SPHHub::ScaleKind::RelativeSpeed];

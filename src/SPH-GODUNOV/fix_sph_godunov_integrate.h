@@ -43,11 +43,17 @@ class FixSPHGodunovIntegrate : public Fix, public SPHHub::StepPlanner {
   void restart(char *) override;
   double memory_usage() override;
 
-  double plan_first_step(SPHHub::Hub &hub) override;
+  double plan_first_step(SPHHubState &hub) override;
+  void set_viscous_stage(std::function<void(double **, double *)> evaluate) override
+  {
+    viscous_stage_ = std::move(evaluate);
+  }
   bool substeps_viscosity() const override { return rkl2_stages_max_ > 0; }
 
  private:
-  SPHHub::Hub *hub_;
+  class SPHHubState *hub_;
+  std::vector<SPHHub::StepLimiter *> limiters_;    // the fixes whose effects limit the step
+  std::function<void(double **, double *)> viscous_stage_;    // the hub's (set_viscous_stage)
   double cvisc_, ccfl_, dtmax_;
   bool adapt_;
   double until_;                     // end time of the run, or infinity
@@ -71,6 +77,8 @@ class FixSPHGodunovIntegrate : public Fix, public SPHHub::StepPlanner {
   void apply_timestep(double dt);
   void advance_viscous_stages(double dt, int stages);
   double current_time() const;
+  /// the least step limit of the StepLimiter fixes for this rank's atoms (infinity: none)
+  double effect_limit() const;
   /// the step the integrator takes next, given the global stability scales
   double planned_step(const SPHHub::StabilityScales &) const;
 };

@@ -122,7 +122,7 @@ void PairGodunovSPH::settings(int narg, char **arg)
 
 /* ---------------------------------------------------------------------- */
 
-void PairGodunovSPH::add_requests(SPHHub::Requests &hub)
+void PairGodunovSPH::add_requests(SPHHubState &hub)
 {
   PairSPHHydroBase::add_requests(hub);
   hub.request_pair_factors();

@@ -27,7 +27,7 @@ class PairGodunovSPH : public PairSPHHydroBase {
   ~PairGodunovSPH() override;
   void compute(int, int) override;
   void settings(int, char **) override;
-  void add_requests(SPHHub::Requests &hub) override;
+  void add_requests(SPHHubState &hub) override;
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
 

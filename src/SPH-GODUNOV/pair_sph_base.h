@@ -11,7 +11,7 @@
 #ifndef LMP_PAIR_SPH_BASE_H
 #define LMP_PAIR_SPH_BASE_H
 
-#include "sph_godunov_interfaces.h"
+#include "sph_hub_state.h"
 
 #include "atom.h"
 #include "error.h"
@@ -42,7 +42,7 @@ class PairSPHBase : public Pair, public SPHHub::Client {
  protected:
   static constexpr int MAX_PARAMETERS = 3;
   std::string style_;        // the style name, for messages
-  SPHHub::Hub *hub_;
+  SPHHubState *hub_;
   /// parameter k of atom type i (1..ntypes), k < parameter_names().size()
   double type_parameter(int i, int k) const { return type_parameters_[MAX_PARAMETERS * i + k]; }
   /// the type pairs init_one was called for: all of them, except in a hybrid, which calls a

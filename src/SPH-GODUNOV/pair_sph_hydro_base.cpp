@@ -149,7 +149,7 @@ void PairSPHHydroBase::init_style()
   }
 }
 
-void PairSPHHydroBase::add_requests(SPHHub::Requests &hub)
+void PairSPHHydroBase::add_requests(SPHHubState &hub)
 {
   hub.set_pressure_source(this, ("Pair style " + style_).c_str());
 }

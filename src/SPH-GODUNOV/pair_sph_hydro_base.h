@@ -19,7 +19,7 @@ class PairSPHHydroBase : public PairSPHBase, public SPHHub::PressureSource {
  public:
   PairSPHHydroBase(class LAMMPS *, const char *style);
   void init_style() override;
-  void add_requests(SPHHub::Requests &hub) override;
+  void add_requests(SPHHubState &hub) override;
 
   void pressure_and_sound_speed(int n, const double *rho, const double *u, double *p,
                                 double *c) override;

@@ -97,7 +97,7 @@ void PairSPHViscousDoubleSum::settings(int narg, char **arg)
 
 /* ---------------------------------------------------------------------- */
 
-void PairSPHViscousDoubleSum::add_requests(SPHHub::Requests &hub)
+void PairSPHViscousDoubleSum::add_requests(SPHHubState &hub)
 {
   hub.request_pair_factors();
   hub.request_specific_volume();

@@ -25,7 +25,7 @@ class PairSPHViscousDoubleSum : public PairSPHViscousBase {
   ~PairSPHViscousDoubleSum() override;
   void compute(int, int) override;
   void settings(int, char **) override;
-  void add_requests(SPHHub::Requests &hub) override;
+  void add_requests(SPHHubState &hub) override;
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
   double memory_usage() override;

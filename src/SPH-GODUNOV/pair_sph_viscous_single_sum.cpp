@@ -66,7 +66,7 @@ void PairSPHViscousSingleSum::settings(int narg, char **arg)
   }
 }
 
-void PairSPHViscousSingleSum::add_requests(SPHHub::Requests &hub)
+void PairSPHViscousSingleSum::add_requests(SPHHubState &hub)
 {
   hub.request_pair_factors();
   hub.request_specific_volume();

@@ -31,7 +31,7 @@ class PairSPHViscousSingleSum : public PairSPHViscousBase {
   void settings(int, char **) override;
   /// the pair factors and the specific volume 1/rho (h the hub always has); stress full:
   /// the velocity gradient
-  void add_requests(SPHHub::Requests &hub) override;
+  void add_requests(SPHHubState &hub) override;
   void write_restart_settings(FILE *fp) override;
   void read_restart_settings(FILE *fp) override;
 

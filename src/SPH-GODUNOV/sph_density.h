@@ -52,7 +52,7 @@ class SPHDensity : protected Pointers {
     SPHHub::KeptPairs *kept;
     bigint density_pass;
     bool keep_gradient_factors;
-    /// hfixed with newton on: sends the ghosts' density_sums() to their owners
+    /// hfixed with newton on: sends the ghosts' sums to their owners (pack_sums, unpack_sums)
     std::function<void()> reverse_sums;
   };
 
@@ -78,8 +78,17 @@ class SPHDensity : protected Pointers {
   /// the statistics of the last pass over all ranks (collective; reduced only when asked for)
   enum class Count { MostIterations, PassesPerAtom, Capped, Outgrown };
   double global_count(Count) const;
-  /// hfixed: sum_j m_j W_ij of owned and ghost atoms, for the reverse communication
-  double *density_sums() { return density_sum_.data(); }
+  /// hfixed with newton on: the ghosts' sums sum_j m_j W_ij to their owners (the hub calls
+  /// comm from Pass::reverse_sums, the unit packs)
+  int pack_sums(int n, int first, double *buf) const
+  {
+    for (int k = 0; k < n; ++k) buf[k] = density_sum_[first + k];
+    return n;
+  }
+  void unpack_sums(int n, const int *list, const double *buf)
+  {
+    for (int k = 0; k < n; ++k) density_sum_[list[k]] += buf[k];
+  }
   /// hfixed: F(r, H) of each kept pair, for the gradient pass over them
   const double *kept_gradient_factors() const { return kept_gradient_factor_.data(); }
   double memory_usage() const;

@@ -1,4 +1,4 @@
-// SPH-GODUNOV: finding the hub (fix sph/godunov) through its interface.
+// SPH-GODUNOV: the pair styles in force, for the hub to ask (sph_godunov_interfaces.h).
 // Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 
 #include "sph_godunov_interfaces.h"
@@ -15,21 +15,6 @@
 
 namespace LAMMPS_NS {
 namespace SPHHub {
-
-Hub *find_optional_hub(LAMMPS *lmp, const char *caller)
-{
-  auto hubs = lmp->modify->get_fix_by_style("^sph/godunov$");
-  if (hubs.empty()) return nullptr;
-  if (hubs.size() > 1) lmp->error->all(FLERR, "{}: more than one fix sph/godunov", caller);
-  return dynamic_cast<Hub *>(hubs.front());
-}
-
-Hub &find_hub(LAMMPS *lmp, const char *caller)
-{
-  Hub *hub = find_optional_hub(lmp, caller);
-  if (!hub) lmp->error->all(FLERR, "{} requires fix sph/godunov", caller);
-  return *hub;
-}
 
 /* ----------------------------------------------------------------------
    every pair style in force: the pair style itself or each sub-style of a

@@ -1,13 +1,12 @@
 /* -*- c++ -*- -------------------------------------------------------------
    SPH-GODUNOV: the small interfaces between fix sph/godunov (the hub) and the
-   styles and units around it: what the hub offers them (Hub: the fields and
-   settings they read; Requests: what they ask for at init), what a pair
-   style or a fix implements for the hub (Client, PressureSource,
-   StepLimiter, BoundaryVelocity, StepPlanner) and for the integrator
-   (MovingBoundary), and the plain types they exchange (NeighbourView,
-   KeptPairs, GradientForm, StabilityScales). The pair styles, the fixes and
-   the hub's units include this header, not the hub's, so that every arrow
-   between them points here (docs/design.md).
+   styles and units around it: what a pair style or a fix implements for the
+   hub (Client, PressureSource, BoundaryVelocity, StepPlanner) or for the
+   integrator (StepLimiter, MovingBoundary), and the plain types they
+   exchange (NeighbourView, KeptPairs, GradientForm, StabilityScales). What
+   the hub offers them is its state (sph_hub_state.h). The pair styles, the
+   fixes and the hub's units include these headers, not the hub's, so that
+   every arrow between them points down (docs/design.md).
    Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 ------------------------------------------------------------------------- */
 
@@ -15,9 +14,9 @@
 #define LMP_SPH_GODUNOV_INTERFACES_H
 
 #include "lmptype.h"
-#include "sph_kernel.h"
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -25,11 +24,9 @@ namespace LAMMPS_NS {
 class LAMMPS;
 class Force;
 class Pair;
+class SPHHubState;
 
 namespace SPHHub {
-
-class Requests;
-class Hub;
 
 // eqs. (15) and (16); Corrected: eq. (15) times the inverse first moment (exact for a
 // linear field on any arrangement; it serves a request for the symmetric form too)
@@ -52,7 +49,7 @@ class PressureSource {
 /// leaves the requests of the one before
 class Client {
  public:
-  virtual void add_requests(Requests &hub) = 0;
+  virtual void add_requests(SPHHubState &hub) = 0;
   /// stops with an error if the pair style will skip pairs it must see (asked after the
   /// pair styles' init, so that a hybrid has handed out its type pairs)
   virtual void check_type_pairs() const {}
@@ -67,8 +64,8 @@ class Client {
   ~Client() = default;
 };
 
-/// a fix whose effect limits the step (central gravity: dt <= C sqrt(h/|a|)); the hub finds
-/// every one at init, so that a new effect adds its limit without touching the integrator
+/// a fix whose effect limits the step (central gravity: dt <= C sqrt(h/|a|)); the integrator
+/// finds every one at init, so that a new effect adds its limit without touching it
 class StepLimiter {
  public:
   /// the longest stable step for the owned atoms of this rank (infinity: no limit)
@@ -157,7 +154,11 @@ class StepPlanner {
   /// the step that the first force evaluation of a run looks ahead with: the last step taken,
   /// or before the first one the step planned from a dry force evaluation of the hub's
   /// passes as they stand (called at the end of the hub's setup_pre_force)
-  virtual double plan_first_step(Hub &hub) = 0;
+  virtual double plan_first_step(SPHHubState &hub) = 0;
+  /// the hub's evaluation of the viscous styles' forces and de/dt at the current v with x,
+  /// rho and h held (into the two buffers given, of atom->nmax atoms), which an integrator
+  /// that substeps the viscosity calls in its stages; handed over at every init
+  virtual void set_viscous_stage(std::function<void(double **, double *)> evaluate) = 0;
   /// true when it advances the viscous terms in stages of its own (super-time-stepping):
   /// the viscous styles then leave the force evaluation of the step to those stages
   virtual bool substeps_viscosity() const = 0;
@@ -191,103 +192,6 @@ struct KeptPairs {
 };
 
 
-/// what a Client asks the hub for in add_requests, renewed at every init
-class Requests {
- public:
-  /// grad v of the form given, owned + ghost; requester names the style in errors
-  virtual void request_velocity_gradient(GradientForm, const char *requester) = 0;
-  virtual void request_density_gradient() = 0;
-  virtual void request_pressure_gradient() = 0;
-  /// 1/rho of owned and ghost atoms: one division per atom and density pass, where the pair
-  /// loops would divide per pair
-  virtual void request_specific_volume() = 0;
-  /// second-order states look ahead by half a step: the first step of a run is planned first
-  virtual void request_time_centring() = 0;
-  /// p and c every step, ghosts included, from this style's equation of state
-  virtual void set_pressure_source(PressureSource *, const char *requester) = 0;
-  /// the style reads the kernel gradient factors F(r, s h_i), F(r, s h_j) of its pairs with
-  /// the mutual factor s (PairSPHBase::supported_pairs)
-  virtual void request_pair_factors() = 0;
-
- protected:
-  ~Requests() = default;
-};
-
-/// What fix sph/godunov offers the styles and fixes of the package: the per-atom fields of
-/// the passes (owned and ghost atoms unless noted), the settings the pair loops share, and
-/// the integrator's access to the stages. Read once per force evaluation, not per pair.
-class Hub {
- public:
-  virtual double *density() const = 0;
-  virtual double *internal_energy() const = 0;    // owned atoms
-  virtual double *smoothing_length() const = 0;
-  /// the forces of the SPH pair styles alone; the hub adds them to atom->f
-  virtual double **sph_force() const = 0;
-  /// de/dt (total-energy form)
-  virtual double *energy_rate() const = 0;
-  // the gradients the pair styles asked for (the gradient unit, sph_gradients.h)
-  virtual double **velocity_gradient() const = 0;    // [i][3a+b]
-  virtual double **density_gradient() const = 0;     // [i][a]
-  virtual double **pressure_gradient() const = 0;    // [i][a]
-  // p and c, with a PressureSource
-  virtual double *pressure() const = 0;
-  virtual double *sound_speed() const = 0;
-  /// 1/rho, for the styles that asked (request_specific_volume)
-  virtual const double *specific_volume() const = 0;
-  virtual ParticleMasses particle_masses() const = 0;
-  /// one atom's mass; a loop over atoms takes particle_masses() once instead
-  double particle_mass(int i) const { return particle_masses()(i); }
-  /// false when no hydrodynamic pair style gives the equation of state
-  virtual bool hydrodynamic() const = 0;
-  /// false when an isothermal equation of state makes u meaningless
-  virtual bool evolves_internal_energy() const = 0;
-
-  virtual SPHGodunov::KernelKind kernel() const = 0;
-  /// neighbour radius every kernel support fits into
-  virtual double cutoff() const = 0;
-  /// lists support: neighbour lists sized by each atom's own kernel support (atom->radius)
-  virtual bool support_lists() const = 0;
-  /// lists support: the pairs (each once, newton on) that a pair term can need before the
-  /// next build, r < max(W_i, W_j) + skin (docs/design.md)
-  virtual NeighbourView half_neighbours() const = 0;
-  /// h of the kernel in the mutually smoothed sums: sqrt(2) h (Inutsuka 2002) or h (PySPH)
-  virtual double mutual_smoothing_factor() const = 0;
-  /// hfixed: every atom's h is the same number, so that F(r, s h_j) = F(r, s h_i)
-  virtual bool uniform_smoothing_length() const = 0;
-  /// the pair factors are kept between the loops of one density pass (KeptPairs)
-  virtual bool keeps_pair_factors() const = 0;
-  virtual KeptPairs &kept_pairs() = 0;
-
-  /// the pair styles report their stability scales while they compute, each of a kind
-  virtual void report_timescale(ScaleKind kind, double scale) = 0;
-  /// global minima of the scales reported during the last force evaluation, and of the
-  /// StepLimiter fixes' limits at the current positions (one allreduce)
-  virtual StabilityScales stability_scales() const = 0;
-  /// the step length that time-centred (second-order) states look ahead with
-  virtual double centring_timestep() const = 0;
-  virtual void set_centring_timestep(double dt) = 0;
-  /// the number of density passes so far: x, h, rho and the lists stay the same between two
-  /// of them, so a value kept with this count is valid while the count is unchanged
-  virtual bigint density_passes() const = 0;
-
-  // ---- viscous stages (an integrator that substeps the viscosity, StepPlanner) -------------
-  /// true in the step's force evaluation when the viscous styles' forces come from the
-  /// integrator's stages instead: they then only report their timescale
-  virtual bool defers_viscous_forces() const = 0;
-  /// the viscous styles' forces and de/dt at the current v, x, rho and h held fixed, into
-  /// the caller's buffers of atom->nmax atoms (results on owned atoms)
-  virtual void evaluate_viscous_rates(double **stage_force, double *stage_energy_rate) = 0;
-  /// zero what the pair styles add to and the reported scales (after a dry evaluation)
-  virtual void clear_pair_outputs() = 0;
-
- protected:
-  ~Hub() = default;
-};
-
-/// the one fix sph/godunov of the run; stops with an error naming the caller without one
-Hub &find_hub(LAMMPS *lmp, const char *caller);
-/// the same, or nullptr without one (for a fix that works without the hub)
-Hub *find_optional_hub(LAMMPS *lmp, const char *caller);
 /// every pair style in force: the pair style itself or each sub-style of a hybrid
 std::vector<class Pair *> pair_styles_in_force(class Force *force);
 

@@ -333,6 +333,42 @@ void SPHGradients::sum_over_kept_pairs(const Fields &fields, const SPHHub::KeptP
 
 /* ---------------------------------------------------------------------- */
 
+int SPHGradients::pack_forward(bool stage, int n, const int *list, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    if (stage)
+      for (int c = 0; c < VELOCITY_COMPONENTS; ++c) buf[m++] = velocity_gradient_[list[k]][c];
+    else
+      visit_force_pass(list[k], [&](double &g) { buf[m++] = g; });
+  }
+  return m;
+}
+
+void SPHGradients::unpack_forward(bool stage, int n, int first, const double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; ++i) {
+    if (stage)
+      for (int c = 0; c < VELOCITY_COMPONENTS; ++c) velocity_gradient_[i][c] = buf[m++];
+    else
+      visit_force_pass(i, [&](double &g) { g = buf[m++]; });
+  }
+}
+
+int SPHGradients::pack_reverse(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; ++i) visit_force_pass(i, [&](double &g) { buf[m++] = g; });
+  return m;
+}
+
+void SPHGradients::unpack_reverse(int n, const int *list, const double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; ++k) visit_force_pass(list[k], [&](double &g) { g += buf[m++]; });
+}
+
 double SPHGradients::memory_usage() const
 {
   return ((double) VELOCITY_COMPONENTS * nmax_velocity_ + 3.0 * (nmax_density_ + nmax_pressure_) +

@@ -72,13 +72,26 @@ class SPHGradients : protected Pointers {
   double **density_gradient() const { return density_gradient_; }      // [i][a]
   double **pressure_gradient() const { return pressure_gradient_; }    // [i][a]
 
-  // ---- communication --------------------------------------------------------------
+  // ---- communication (the hub calls comm with its CommStage, the unit packs) ----------
   /// values per atom of the step's pass: G, grad rho, grad p as computed
   int force_pass_components() const
   {
     return VELOCITY_COMPONENTS * velocity_in_force_pass() + 3 * density_requested_ +
         3 * pressure_requested_;
   }
+  /// forward: what the step's pass computed, or in a stage (stage) G alone
+  int pack_forward(bool stage, int n, const int *list, double *buf);
+  void unpack_forward(bool stage, int n, int first, const double *buf);
+  /// reverse (the pass over kept pairs with newton on): the ghosts' sums of the step's pass
+  int pack_reverse(int n, int first, double *buf);
+  void unpack_reverse(int n, const int *list, const double *buf);
+
+  // ---- diagnostics ----------------------------------------------------------------
+  /// gradient corrected: atoms of this rank left with eq. (15) in the last pass
+  bigint last_uncorrected() const { return last_uncorrected_; }
+  double memory_usage() const;
+
+ private:
   /// visit(g) for each component of atom i that the step's pass computed, in the order of
   /// its communications: G, grad rho, grad p
   template <class Visit> void visit_force_pass(int i, Visit &&visit)
@@ -91,12 +104,6 @@ class SPHGradients : protected Pointers {
       for (int c = 0; c < 3; ++c) visit(pressure_gradient_[i][c]);
   }
 
-  // ---- diagnostics ----------------------------------------------------------------
-  /// gradient corrected: atoms of this rank left with eq. (15) in the last pass
-  bigint last_uncorrected() const { return last_uncorrected_; }
-  double memory_usage() const;
-
- private:
   SPHHub::GradientForm form_;
   bool velocity_requested_, density_requested_, pressure_requested_;
   bool hydro_velocity_gradient_;    // a style other than the viscous ones reads G

@@ -15,7 +15,7 @@ from sphgodunov.riemann import tait_star_state
 PAPER = os.path.join(REPO, "potentials", "paper.lj.sph")
 
 
-def tait_step_commands(order, n, cross=6, t_end=0.1, heavy=1.2):
+def tait_step_commands(order, n, cross=6, t_end=0.1, heavy=1.2, solver="exact"):
     """A periodic tube of Tait liquid (rho0 = 1, c0 = 1, gamma = 7), rho = heavy for x < 0.5
     (the heavier type 2) and 1 beyond, at rest: a right-going shock and a left-going
     rarefaction from x = 0.5 (and their mirror images from x = 0), run to t_end."""
@@ -24,17 +24,17 @@ def tait_step_commands(order, n, cross=6, t_end=0.1, heavy=1.2):
         region heavy block 0 0.5 INF INF INF INF units box
         set region heavy type 2
         mass 2 {heavy * dx * dx}
-        pair_style godunov/sph order {order} eos tait
+        pair_style godunov/sph order {order} solver {solver} eos tait
         pair_coeff * * 1.0 1.0 7.0
         fix int all sph/godunov/integrate ccfl 0.3 until {t_end}
         run 100000
     """
 
 
-def tait_step(order, n=200):
+def tait_step(order, n=200, solver="exact"):
     """x, rho and v_x of the particles of tait_step_commands at its end."""
     lmp = new_lammps()
-    lmp.commands_string(tait_step_commands(order, n))
+    lmp.commands_string(tait_step_commands(order, n, solver=solver))
     result = per_atom(lmp, "x")[:, 0], per_atom(lmp, "d_rho"), per_atom(lmp, "v")[:, 0]
     lmp.close()
     return result
@@ -47,18 +47,21 @@ def tait_step(order, n=200):
 # 2.2e-5, 5.7e-6; order 1 rho 1.2e-3, 5.2e-4, 2.9e-4 and v 5.9e-4, 7.1e-5, 9.5e-5. Bounds: the
 # errors at n = 200 times 1.5. The ideal gas's shock curve instead of the law's moves u* by
 # 1.2e-3 (-1.0%), 37 times the order-2 bound.
-PLATEAU = {2: (7.4e-5, 2.2e-5), 1: (5.2e-4, 7.1e-5)}
+# HLLC with the law's sound speed (c^2 = gamma P/rho), at second order: measured 7.5e-5 and
+# 1.8e-5, as close as the exact solver.
+PLATEAU = {(2, "exact"): (7.4e-5, 2.2e-5), (1, "exact"): (5.2e-4, 7.1e-5),
+           (2, "hllc"): (7.5e-5, 1.8e-5)}
 
 
-@pytest.mark.parametrize("order", sorted(PLATEAU))
-def test_tait_step_plateau_matches_the_exact_solution(order):
+@pytest.mark.parametrize("order, solver", sorted(PLATEAU))
+def test_tait_step_plateau_matches_the_exact_solution(order, solver):
     rho_star, _, u_star = tait_star_state((1.2, 0.0), (1.0, 0.0), 1.0, 1.0, 7.0)
-    x, rho, vx = tait_step(order)
+    x, rho, vx = tait_step(order, solver=solver)
     plateau = np.abs(x - 0.5 - u_star * 0.1) < 0.03
     assert plateau.sum() > 70
     rho_error = abs(rho[plateau].mean() - rho_star)
     v_error = abs(vx[plateau].mean() - u_star)
-    rho_bound, v_bound = PLATEAU[order]
+    rho_bound, v_bound = PLATEAU[(order, solver)]
     assert rho_error < 1.5 * rho_bound, rho_error
     assert v_error < 1.5 * v_bound, v_error
 
