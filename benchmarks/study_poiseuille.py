@@ -11,11 +11,10 @@ usage: python benchmarks/study_poiseuille.py [--repeat 1] [--quick] [--out DIR]
 """
 
 import argparse
-import json
 import os
 import tempfile
 
-from harness import REPO, loop_totals, run_example, timed
+from harness import REPO, loop_totals, run_example, study_rows
 from pareto import report
 from sphgodunov.poiseuille import l2_error, profiles
 
@@ -23,57 +22,35 @@ POISEUILLE = os.path.join(REPO, "examples", "poiseuille")
 T_OUT, NU = 0.2, 0.1
 RKL2 = {"rkl2": 32, "cvisc": 0.5}
 
-# name, input file, extra -var pairs, resolutions (fluid particles across the gap)
-SETTINGS = [
+# name: input file, extra -var pairs, resolutions (fluid particles across the gap)
+SETTINGS = {
     # rigid walls whose particles mirror the fluid's velocity: what a user without the
     # solution runs
-    ("single sum, noslip walls", "in.poiseuille", {"hydro": "no"}, [16, 23, 32, 45, 64]),
-    ("single sum, spline, rkl2 32, dtmax 0.0005 t_nu, noslip walls", "in.poiseuille",
+    "single sum, noslip walls": ("in.poiseuille", {"hydro": "no"}, [16, 23, 32, 45, 64]),
+    "single sum, spline, rkl2 32, dtmax 0.0005 t_nu, noslip walls": ("in.poiseuille",
      {"hydro": "no", "kernel": "spline", **RKL2, "dtmax": 0.005}, [16, 23, 32, 45, 64, 90]),
-    ("GSPH eos tait + single sum, rkl2 32, dtmax 0.002 t_nu, noslip walls", "in.poiseuille",
+    "GSPH eos tait + single sum, rkl2 32, dtmax 0.002 t_nu, noslip walls": ("in.poiseuille",
      {**RKL2, "dtmax": 0.02}, [16, 23, 32, 45, 64]),
-    ("GSPH eos tait + single sum, spline, rkl2 32, dtmax 0.002 t_nu, noslip walls",
-     "in.poiseuille", {"kernel": "spline", **RKL2, "dtmax": 0.02}, [16, 23, 32, 45, 64]),
+    "GSPH eos tait + single sum, spline, rkl2 32, dtmax 0.002 t_nu, noslip walls":
+     ("in.poiseuille", {"kernel": "spline", **RKL2, "dtmax": 0.02}, [16, 23, 32, 45, 64]),
     # the blocks moving with the solution continued into them: the operators' own accuracy
-    ("single sum, exact walls", "in.poiseuille", {"hydro": "no", "walls": "exact"},
+    "single sum, exact walls": ("in.poiseuille", {"hydro": "no", "walls": "exact"},
      [16, 23, 32, 45]),
-    ("GSPH eos tait + single sum, rkl2 32, dtmax 0.002 t_nu, exact walls", "in.poiseuille",
+    "GSPH eos tait + single sum, rkl2 32, dtmax 0.002 t_nu, exact walls": ("in.poiseuille",
      {**RKL2, "dtmax": 0.02, "walls": "exact"}, [16, 23, 32, 45]),
-    ("LAMMPS sph/taitwater/morris", "in.poiseuille.lammps-sph", {}, [16, 23, 32, 45, 64, 90]),
-]
+    "LAMMPS sph/taitwater/morris": ("in.poiseuille.lammps-sph", {}, [16, 23, 32, 45, 64, 90]),
+}
 
 
-def run(input_file, n, variables):
-    """Loop seconds, atoms, steps and the fluid profile at T_OUT of one run."""
+def run(setting, n):
+    """(loop seconds, row fields) of one run of a setting at n particles across the gap."""
+    input_file, variables = SETTINGS[setting][0], SETTINGS[setting][1]
     settings = {"n": n, "nu": NU, "tend": T_OUT}
     with tempfile.TemporaryDirectory() as out:
         seconds, atoms, steps = loop_totals(run_example(POISEUILLE, input_file,
                                                         {**settings, **variables}, out))
-        profile = profiles(out)[T_OUT]
-    return seconds, atoms, steps, profile
-
-
-def split_time(result):
-    return result[0], result[1:]
-
-
-def study(repeat, quick, only):
-    rows = []
-    # interleave the settings resolution by resolution, so that drift hits them alike
-    for level in range(max(len(s[3]) for s in SETTINGS)):
-        for name, input_file, variables, sizes in SETTINGS:
-            if level >= len(sizes) or (quick and level > 2):
-                continue
-            if only and not any(word in name for word in only):
-                continue
-            n = sizes[level]
-            seconds, (atoms, steps, profile) = timed(
-                lambda: split_time(run(input_file, n, variables)), repeat)
-            row = {"setting": name, "n": n, "atoms": atoms, "steps": steps,
-                   "seconds": seconds, "error": l2_error(profile, T_OUT, NU)}
-            rows.append(row)
-            print(json.dumps(row), flush=True)
-    return rows
+        error = l2_error(profiles(out)[T_OUT], T_OUT, NU)
+    return seconds, {"atoms": atoms, "steps": steps, "error": error}
 
 
 def main():
@@ -85,15 +62,16 @@ def main():
     parser.add_argument("--settings", nargs="+", help="run only the settings whose names "
                         "contain one of these words")
     args = parser.parse_args()
-    if args.rows:
-        with open(args.rows) as f:
-            rows = [json.loads(line) for line in f if line.startswith("{")]
-    else:
-        rows = study(args.repeat, args.quick, args.settings)
+    # interleaved resolution by resolution, so that drift hits the settings alike
+    levels = max(len(sizes) for _, _, sizes in SETTINGS.values())
+    cells = [(name, sizes[level]) for level in range(3 if args.quick else levels)
+             for name, (_, _, sizes) in SETTINGS.items() if level < len(sizes)
+             if not args.settings or any(word in name for word in args.settings)]
+    rows = study_rows(args.rows, cells, run, args.repeat)
     report(rows, [("setting", "setting", ""), ("n", "n", "d"), ("atoms", "atoms", "d"),
                   ("steps", "steps", "d"), ("loop s", "seconds", ".3g"),
                   ("rms error / vmax", "error", ".2e")],
-           "LAMMPS sph/taitwater/morris", [s[0] for s in SETTINGS],
+           "LAMMPS sph/taitwater/morris", list(SETTINGS),
            os.path.join(args.out, "poiseuille_pareto.png"),
            "rms error of v_x against the series solution, in vmax",
            "Poiseuille flow, nu = 0.1, t = 0.2 t_nu (labels: n)")

@@ -458,7 +458,6 @@ void FixSPHGodunov::update_boundary_velocities(bool refresh)
 
 void FixSPHGodunov::evaluate_viscous_rates(double **stage_force, double *stage_energy_rate)
 {
-  const int nall = atom->nlocal + atom->nghost;
   comm_stage_ = CommStage::Velocity;
   comm->forward_comm(this, 3);
   if (!boundaries_.empty()) update_boundary_velocities(false);

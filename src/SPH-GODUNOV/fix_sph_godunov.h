@@ -2,7 +2,8 @@
    SPH-GODUNOV: fix sph/godunov, the hub of an SPH run.
 
    Owns the per-particle SPH state, its keywords, finding its collaborators
-   and the order of the passes before the pair styles add their forces
+   and the order of the passes before the pair styles add their forces; what
+   the other styles read it publishes in its state (sph_hub_state.h)
    (docs/design.md, "The hub and its units"):
      0. check of the state it reads (finite, physical)
      1. density and smoothing length (the density unit, sph_density.h)

@@ -37,7 +37,8 @@ class PressureSource {
  public:
   virtual void pressure_and_sound_speed(int n, const double *rho, const double *u, double *p,
                                         double *c) = 0;
-  /// false for an isothermal gas: its u is neither read nor evolved
+  /// false for a barotropic law (isothermal, polytropic, Tait): its u is neither read nor
+  /// evolved
   virtual bool uses_internal_energy() const = 0;
 
  protected:
