@@ -3,8 +3,8 @@
 
 #include "fix_sph_godunov_block.h"
 
-
 #include "sph_hub_state.h"
+
 #include "atom.h"
 #include "domain.h"
 #include "error.h"

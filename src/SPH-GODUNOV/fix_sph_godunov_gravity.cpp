@@ -3,7 +3,6 @@
 
 #include "fix_sph_godunov_gravity.h"
 
-
 #include "sph_hub_state.h"
 #include "sph_point_mass.h"
 

@@ -3,7 +3,6 @@
 
 #include "fix_sph_godunov_integrate.h"
 
-
 #include "sph_hub_state.h"
 #include "sph_rkl2.h"
 

@@ -3,7 +3,6 @@
 
 #include "pair_sph_base.h"
 
-
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
