@@ -9,11 +9,9 @@ in.couette or of in.couette.lammps-sph that last wrote there.
 
 import argparse
 
-import numpy as np
-
 from sphgodunov.analytic import couette_velocity
 from sphgodunov.couette import l2_error, profiles, run_parameters
-from sphgodunov.plots import plt, save
+from sphgodunov.plots import velocity_profiles
 
 
 def main():
@@ -27,24 +25,13 @@ def main():
     nu, v0 = float(run["nu"]), float(run["v0"])
     if not data:
         raise SystemExit(f"{args.out}/run.txt names no snapshot: the run stopped early")
-    fig, ax = plt.subplots(figsize=(5.5, 4.5))
-    y_line = np.linspace(0.0, 1.0, 400)
-    for t, profile in data.items():
-        ax.plot(profile["vx"], profile["y"], "k.", ms=1.5)
-        ax.plot(couette_velocity(y_line, t / nu, nu, v0=v0), y_line, "r-", lw=1)
-        err = l2_error(profile, t, nu, v0=v0)
-        print(f"t = {t:5.3f} t_nu: rms |v_x - eq. (26)| = {err:.3e} v0")
-    ax.set_xlabel(r"$v_x$")
-    ax.set_ylabel(r"$y$")
     scheme = "LAMMPS's sph/taitwater/morris" if run["input"].endswith("lammps-sph") else \
         f"{run.get('viscous', '')} viscosity" + (" and GSPH" if run.get("hydro") == "yes" else "")
-    ax.set_title(rf"Couette flow, {scheme}, n = {run['n']}, $\nu$ = {nu:g}" + "\n"
-                 r"particles (points) and eq. (26) (lines) at $t/t_\nu$ = "
-                 + ", ".join(f"{t:g}" for t in data), fontsize=9)
-    ax.set_xlim(0.0, 1.05 * v0)
-    ax.set_ylim(0.0, 1.0)
-    save(fig, args.png, dpi=150)
-
+    velocity_profiles(
+        data, lambda y, t: couette_velocity(y, t / nu, nu, v0=v0),
+        rf"Couette flow, {scheme}, n = {run['n']}, $\nu$ = {nu:g}", 1.05 * v0, args.png,
+        lambda profile, t: f"t = {t:5.3f} t_nu: rms |v_x - eq. (26)| = "
+                           f"{l2_error(profile, t, nu, v0=v0):.3e} v0")
 
 if __name__ == "__main__":
     main()

@@ -9,10 +9,8 @@ It reads the run that the folder's run.txt records (its snapshots, nu and vmax).
 
 import argparse
 
-import numpy as np
-
 from sphgodunov.analytic import poiseuille_velocity
-from sphgodunov.plots import plt, save
+from sphgodunov.plots import velocity_profiles
 from sphgodunov.poiseuille import l2_error, profiles
 from sphgodunov.runs import read_run
 
@@ -28,23 +26,13 @@ def main():
     nu, vmax = float(run["nu"]), float(run["vmax"])
     if not data:
         raise SystemExit(f"{args.out}/run.txt names no snapshot: the run stopped early")
-    fig, ax = plt.subplots(figsize=(5.5, 4.5))
-    y_line = np.linspace(0.0, 1.0, 400)
-    for t, profile in data.items():
-        ax.plot(profile["vx"], profile["y"], "k.", ms=1.5)
-        ax.plot(poiseuille_velocity(y_line, t / nu, nu, vmax=vmax), y_line, "r-", lw=1)
-        print(f"t = {t:5.3f} t_nu: rms |v_x - series| = {l2_error(profile, t, nu, vmax):.3e} vmax")
-    ax.set_xlabel(r"$v_x$")
-    ax.set_ylabel(r"$y$")
     scheme = "LAMMPS's sph/taitwater/morris" if run["input"].endswith("lammps-sph") else \
         f"{run['viscous']} viscosity" + (" and GSPH, eos tait" if run["hydro"] == "yes" else "")
-    ax.set_title(rf"Poiseuille flow, {scheme}, n = {run['n']}, $\nu$ = {nu:g}" + "\n"
-                 r"particles (points), series (lines), $t/t_\nu$ = "
-                 + ", ".join(f"{t:g}" for t in data), fontsize=9)
-    ax.set_xlim(0.0, 1.1 * vmax)
-    ax.set_ylim(0.0, 1.0)
-    save(fig, args.png, dpi=150)
-
+    velocity_profiles(
+        data, lambda y, t: poiseuille_velocity(y, t / nu, nu, vmax=vmax),
+        rf"Poiseuille flow, {scheme}, n = {run['n']}, $\nu$ = {nu:g}", 1.1 * vmax, args.png,
+        lambda profile, t: f"t = {t:5.3f} t_nu: rms |v_x - series| = "
+                           f"{l2_error(profile, t, nu, vmax):.3e} vmax")
 
 if __name__ == "__main__":
     main()

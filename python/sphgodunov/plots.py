@@ -44,3 +44,23 @@ def save(fig, png, legend_axis=None, dpi=130, legend_outside=False, legend_below
     fig.tight_layout(rect=rect)
     fig.savefig(png, dpi=dpi)
     print(f"wrote {png}")
+
+
+def velocity_profiles(data, exact, title, vmax, png, score):
+    """v_x against y of the fluid particles of each snapshot {t: dump} (points) with the
+    exact solution exact(y, t) (lines), y from 0 to 1, v_x from 0 to vmax; prints each
+    snapshot's score(profile, t) line."""
+    import numpy as np
+    fig, ax = plt.subplots(figsize=(5.5, 4.5))
+    y_line = np.linspace(0.0, 1.0, 400)
+    for t, profile in data.items():
+        ax.plot(profile["vx"], profile["y"], "k.", ms=1.5)
+        ax.plot(exact(y_line, t), y_line, "r-", lw=1)
+        print(score(profile, t))
+    ax.set_xlabel(r"$v_x$")
+    ax.set_ylabel(r"$y$")
+    ax.set_title(title + "\n" + r"particles (points), exact (lines) at $t/t_\nu$ = "
+                 + ", ".join(f"{t:g}" for t in data), fontsize=9)
+    ax.set_xlim(0.0, vmax)
+    ax.set_ylim(0.0, 1.0)
+    save(fig, png, dpi=150)
