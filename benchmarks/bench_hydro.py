@@ -12,7 +12,7 @@ with our neighbour radius (3 sqrt2 dx) and with the kernel of its own examples (
 Columns: pairs per particle, us per particle per step, ns per pair (the first rank count).
 
 usage: python benchmarks/bench_hydro.py [--sizes 100 200] [--steps 50] [--ranks 1 2]
-                                        [--repeat 3]
+                                        [--repeat 3] [--cases WORD ...]
 Compare ratios within one run; the machine's load changes absolute numbers.
 """
 
@@ -46,6 +46,8 @@ run {steps}
 
 CASES = {
     "godunov/sph order 2": "pair_style godunov/sph order 2\npair_coeff * * 1.6666667",
+    "godunov/sph order 2 centring hancock": ("pair_style godunov/sph order 2 centring hancock\n"
+                                             "pair_coeff * * 1.6666667"),
     "godunov/sph order 1": "pair_style godunov/sph order 1\npair_coeff * * 1.6666667",
     "sph/viscous/double-sum": "pair_style sph/viscous/double-sum\npair_coeff * * 0.01",
     "godunov/sph + viscosity": ("pair_style hybrid/overlay godunov/sph order 2 sph/viscous/double-sum\n"
@@ -123,12 +125,14 @@ def main():
     parser.add_argument("--steps", type=int, default=50)
     parser.add_argument("--ranks", type=int, nargs="+", default=[1, 2])
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--cases", nargs="+", help="only the styles whose names contain one of these")
     args = parser.parse_args()
     width = max(len(name) for name, _ in case_inputs(1, 0))
     print(f"{'style':{width}} {'particles':>9} {'pairs':>6} " +
           " ".join(f"{f'us/p/step {r} rank':>17}" for r in args.ranks) + f" {'ns/pair':>8}")
     for n in args.sizes:
-        texts = case_inputs(n, args.steps)
+        texts = [(name, text) for name, text in case_inputs(n, args.steps)
+                 if not args.cases or any(word in name for word in args.cases)]
         # the cells interleaved: each round runs every style once, so that the machine's drift
         # over the minutes of a size shifts every cell alike instead of the last ones
         runs = {(name, ranks): [] for name, _ in texts for ranks in args.ranks}

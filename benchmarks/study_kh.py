@@ -24,13 +24,17 @@ from sphgodunov import kh
 KH = os.path.join(REPO, "examples", "kelvin_helmholtz")
 REFERENCE = os.path.join(REPO, "benchmarks", "results", "kh_reference.jsonl")
 TIMES = (0.5, 1.0, 1.5)
-# name: (input, its -var settings, the data file's atom style)
+# name: (input, its -var settings, the data file's atom style, the particles' layout)
 SETTINGS = {
-    "godunov/sph order 2": ("in.kh", {"scheme": "gsph2"}, "atomic"),
+    "godunov/sph order 2": ("in.kh", {"scheme": "gsph2"}, "atomic", "square"),
     "godunov/sph order 2, kernel spline, eta 1.2": (
-        "in.kh", {"scheme": "gsph2", "kernel": "spline", "eta": 1.2}, "atomic"),
-    "sph/standard (alpha 1, beta 2)": ("in.kh", {"scheme": "sph"}, "atomic"),
-    "LAMMPS sph/idealgas": ("in.kh.lammps-sph", {}, "sph"),
+        "in.kh", {"scheme": "gsph2", "kernel": "spline", "eta": 1.2}, "atomic", "square"),
+    "godunov/sph order 2 centring hancock, kernel spline, eta 1.2": (
+        "in.kh", {"scheme": "gsph2hancock", "kernel": "spline", "eta": 1.2}, "atomic", "square"),
+    "godunov/sph order 2 centring hancock, kernel spline, eta 1.2, hexagonal rows": (
+        "in.kh", {"scheme": "gsph2hancock", "kernel": "spline", "eta": 1.2}, "atomic", "hex"),
+    "sph/standard (alpha 1, beta 2)": ("in.kh", {"scheme": "sph"}, "atomic", "square"),
+    "LAMMPS sph/idealgas": ("in.kh.lammps-sph", {}, "sph", "square"),
 }
 
 
@@ -43,10 +47,10 @@ def reference():
 
 
 def run(name, n, tend):
-    input_file, variables, atom_style = SETTINGS[name]
+    input_file, variables, atom_style, layout = SETTINGS[name]
     with tempfile.TemporaryDirectory() as out:
         data = os.path.join(out, "kh.data")
-        kh.write_data(data, kh.equal_mass_rows(n), atom_style)
+        kh.write_data(data, kh.equal_mass_rows(n, layout), atom_style)
         text = run_example(KH, input_file, {"data": data, "n": n, "tend": tend, **variables},
                            out)
     rows = kh.thermo_rows(text)

@@ -11,6 +11,7 @@ density. Written as a LAMMPS data file for atom_style atomic (ours) or sph (LAMM
 package, which has one mass per type: equal masses are what it can take).
 
 usage: python -m sphgodunov.kh --n 64 --out kh.data [--atom-style atomic|sph]
+                              [--layout square|hex]
 """
 
 import argparse
@@ -45,15 +46,22 @@ def cumulative_mass(samples=400001):
     return y, mass
 
 
-def equal_mass_rows(n):
-    """Equal-mass particles: rows of N_x = round(n sqrt(rho)) particles whose strips hold their
-    mass exactly. n is the particles per unit length where rho = 1. Returns a dict of x, y, vx,
-    vy (the seed), m, and the rows' count."""
+# the particles per row against n sqrt(rho) of each layout: square rows are as far apart as their
+# particles; hexagonal rows sqrt(3)/2 of it, with (sqrt(3)/2)^(1/2) fewer particles each
+ROW_FRACTION = {"square": 1.0, "hex": (0.75 ** 0.5) ** 0.5}
+
+
+def equal_mass_rows(n, layout="square"):
+    """Equal-mass particles: rows of N_x = round(f n sqrt(rho)) particles whose strips hold their
+    mass exactly, alternate rows half a spacing apart (f of ROW_FRACTION: 1 for square cells,
+    0.93 for a hexagonal lattice). n is the particles per unit length where rho = 1. Returns a
+    dict of x, y, vx, vy (the seed), m, and the rows' count."""
     y_grid, mass_below = cumulative_mass()
     total = mass_below[-1]
+    fraction = ROW_FRACTION[layout]
     # first pass: the rows' particle counts at m = 1/n^2
     def row_count(y):
-        return max(1, int(round(n * np.sqrt(profile(y)[0]))))
+        return max(1, int(round(fraction * n * np.sqrt(profile(y)[0]))))
 
     counts, mass = [], 0.0
     while mass < total - 0.5 / n ** 2:
@@ -137,8 +145,9 @@ def main(argv=None):
     parser.add_argument("--n", type=int, default=64)
     parser.add_argument("--out", default="kh.data")
     parser.add_argument("--atom-style", default="atomic", choices=["atomic", "sph"])
+    parser.add_argument("--layout", default="square", choices=sorted(ROW_FRACTION))
     args = parser.parse_args(argv)
-    particles = equal_mass_rows(args.n)
+    particles = equal_mass_rows(args.n, args.layout)
     write_data(args.out, particles, args.atom_style)
     print(f"{len(particles['x'])} particles in {particles['rows']} rows, m = "
           f"{particles['m']:.6g}: {args.out}")

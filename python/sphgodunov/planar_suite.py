@@ -134,11 +134,14 @@ def cases(fast=False):
                                  viscosity=viscosity, zigzag=zigzag), contrast_times, exact))
     # Numerical viscosity: a shear layer with nu = 1e-4, the profile's spreading fitted
     for n in ([16] if fast else [32, 48]):
-        for method, order in (("godunov", 1), ("godunov", 2), ("standard", 2)):
-            out.append(Case(f"numerical_viscosity_{method}{order if method == 'godunov' else ''}_n{n}",
+        for method, order, centring in (("godunov", 1, ""), ("godunov", 2, ""),
+                                         ("godunov", 2, "hancock"), ("standard", 2, "")):
+            scheme = f"{method}{order}{centring}" if method == "godunov" else method
+            out.append(Case(f"numerical_viscosity_{scheme}_n{n}",
                             "numerical_viscosity", "two_layers/in.two_layers",
                             dict(n=n, nu_upper=1e-4, nu_lower=1e-4, hydro="yes", method=method,
-                                 order=order, viscous="single-sum", viscosity="local"),
+                                 order=order, centring=centring or "inutsuka",
+                                 viscous="single-sum", viscosity="local"),
                             [0.01] if fast else [0.01, 0.02], layers(1e-4, 1e-4)))
     return out
 

@@ -52,6 +52,7 @@ void PairGodunovSPH::reset_settings()
   shock_switch_ = true;
   solver_ = {SPHGodunov::RiemannSolverKind::Exact, {1.0e-6, 40}, {}};
   volume_ = VolumeInterpolation::Linear;
+  centring_ = SPHGodunov::TimeCentring::Inutsuka;
 }
 
 /* ----------------------------------------------------------------------
@@ -87,6 +88,14 @@ void PairGodunovSPH::settings(int narg, char **arg)
       if (value != "yes" && value != "no")
         error->all(FLERR, "Pair style godunov/sph shock must be yes or no, not {}", value);
       shock_switch_ = value == "yes";
+    } else if (key == "centring") {
+      if (value == "inutsuka")
+        centring_ = SPHGodunov::TimeCentring::Inutsuka;
+      else if (value == "hancock")
+        centring_ = SPHGodunov::TimeCentring::Hancock;
+      else
+        error->all(FLERR, "Pair style godunov/sph centring must be inutsuka or hancock, not {}",
+                   value);
     } else if (key == "solver") {
       if (value == "exact")
         solver_.kind = SPHGodunov::RiemannSolverKind::Exact;
@@ -207,6 +216,7 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
   constexpr bool CUBIC = VOLUME == VolumeInterpolation::Cubic;
   const int *type = atom->type;
   const bool shock_switch = shock_switch_;
+  const bool hancock = centring_ == SPHGodunov::TimeCentring::Hancock;
   const auto particle_mass = hub_->particle_masses();
 
   const double *gamma_of_type = gamma();
@@ -249,6 +259,9 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
       std::copy(grad_p[i], grad_p[i] + DIM, grad_p_i);
       std::copy(grad_v[i], grad_v[i] + 9, grad_v_i);
     }
+    double div_i = 0.0;
+    if (SECOND_ORDER)
+      for (int b = 0; b < DIM; b++) div_i += grad_v_i[4 * b];
     for (int k = 0; k < n; k++) {
       const int j = batch.index[k];
       const double *vj = v[j];
@@ -283,6 +296,7 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
             slope_v_j += e[a] * grad_v[j][3 * a + b] * e[b];
           }
         }
+        const double axial_grad_p_i = slope_p_i, axial_grad_p_j = slope_p_j;    // unlimited
         if (LIMITER != SlopeLimiter::Inutsuka) {
           // each slope limited against the pair difference
           slope_rho_i = SPHGodunov::limited_slope<LIMITER>(slope_rho_i, rho_i - rho[j], r);
@@ -296,12 +310,20 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
         }
         if (!shock_switch || std::min(c_i, c[j]) >= 3.0 * (vL - vR)) {
           // time-centred states at the interface s* = 0
-          const double to_left = 0.5 * r - c[j] * half_dt;
-          const double to_right = 0.5 * r - c_i * half_dt;
-          const FluidState L2{rho[j] + slope_rho_j * to_left, vL + slope_v_j * to_left,
-                              left.p + slope_p_j * to_left};
-          const FluidState R2{rho_i - slope_rho_i * to_right, vR - slope_v_i * to_right,
-                              right.p - slope_p_i * to_right};
+          const FluidState slope_j{slope_rho_j, slope_v_j, slope_p_j};
+          const FluidState slope_i{slope_rho_i, slope_v_i, slope_p_i};
+          FluidState L2, R2;
+          if (hancock) {
+            double div_j = 0.0;
+            for (int b = 0; b < DIM; b++) div_j += grad_v[j][4 * b];
+            L2 = SPHGodunov::hancock_interface_state(left, slope_j, 1.0, r, c[j], div_j,
+                                                     axial_grad_p_j, half_dt);
+            R2 = SPHGodunov::hancock_interface_state(right, slope_i, -1.0, r, c_i, div_i,
+                                                     axial_grad_p_i, half_dt);
+          } else {
+            L2 = SPHGodunov::inutsuka_interface_state(left, slope_j, 1.0, r, c[j], half_dt);
+            R2 = SPHGodunov::inutsuka_interface_state(right, slope_i, -1.0, r, c_i, half_dt);
+          }
           if (L2.rho > 0.0 && L2.p > 0.0 && R2.rho > 0.0 && R2.p > 0.0) {
             left = L2;
             right = R2;
@@ -422,22 +444,22 @@ PairGodunovSPH::PairBatch PairGodunovSPH::pair_batch(int n)
 
 void PairGodunovSPH::write_restart_settings(FILE *fp)
 {
-  int ints[6] = {order_, static_cast<int>(volume_), solver_.exact.max_iterations,
+  int ints[7] = {order_, static_cast<int>(volume_), solver_.exact.max_iterations,
                  static_cast<int>(limiter_), static_cast<int>(solver_.kind),
-                 shock_switch_ ? 1 : 0};
-  fwrite(ints, sizeof(int), 6, fp);
+                 shock_switch_ ? 1 : 0, static_cast<int>(centring_)};
+  fwrite(ints, sizeof(int), 7, fp);
   fwrite(&solver_.exact.tolerance, sizeof(double), 1, fp);
   write_law(fp);
 }
 
 void PairGodunovSPH::read_restart_settings(FILE *fp)
 {
-  int ints[6];
+  int ints[7];
   if (comm->me == 0) {
-    utils::sfread(FLERR, ints, sizeof(int), 6, fp, nullptr, error);
+    utils::sfread(FLERR, ints, sizeof(int), 7, fp, nullptr, error);
     utils::sfread(FLERR, &solver_.exact.tolerance, sizeof(double), 1, fp, nullptr, error);
   }
-  MPI_Bcast(ints, 6, MPI_INT, 0, world);
+  MPI_Bcast(ints, 7, MPI_INT, 0, world);
   MPI_Bcast(&solver_.exact.tolerance, 1, MPI_DOUBLE, 0, world);
   read_law(fp);
   order_ = ints[0];
@@ -446,4 +468,5 @@ void PairGodunovSPH::read_restart_settings(FILE *fp)
   limiter_ = static_cast<SlopeLimiter>(ints[3]);
   solver_.kind = static_cast<SPHGodunov::RiemannSolverKind>(ints[4]);
   shock_switch_ = ints[5] != 0;
+  centring_ = static_cast<SPHGodunov::TimeCentring>(ints[6]);
 }

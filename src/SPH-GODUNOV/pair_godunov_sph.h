@@ -17,6 +17,7 @@ PairStyle(godunov/sph,PairGodunovSPH);
 #include "pair_sph_hydro_base.h"
 #include "sph_riemann.h"
 #include "sph_slope_limiter.h"
+#include "sph_time_centring.h"
 #include "sph_volume.h"
 
 namespace LAMMPS_NS {
@@ -38,6 +39,7 @@ class PairGodunovSPH : public PairSPHHydroBase {
   int order_;                            // 1: particle states, 2: reconstructed states
   SPHGodunov::SlopeLimiter limiter_;
   bool shock_switch_;    // first order for a pair that approaches faster than min(c)/3
+  SPHGodunov::TimeCentring centring_;    // how the states are taken half a step ahead
   /// exact (iterative: its relative tolerance and iteration cap) or hllc (sph_riemann.h)
   SPHGodunov::RiemannSolver solver_;
   SPHGodunov::VolumeInterpolation volume_;

@@ -80,16 +80,37 @@ def test_3d_wave_is_independent_of_the_number_of_ranks(tmp_path, nprocs):
     assert_same_columns(dumps[1], dumps[nprocs], ("x", "vx", "vy", "d_rho", "d_u"), 1e-14)
 
 
-def lattice_noise(kernel, eta, vx, n=32, tend=1.0):
-    """rms |v - (vx, 0)| at tend of a square lattice at rest or moving with vx, seeded with
-    velocity noise of 1e-4 (two Fourier modes), second-order GSPH, c = 1.58"""
+def lattice_noise(kernel, eta, layout="square", vx=0.0, n=32, tend=1.5, seed=1e-5):
+    """rms |v - (vx, 0)| at tend of a lattice at rest or moving with vx (square, n x n, or
+    hexagonal of the same density: rows of round(0.93 n) particles, sqrt(3)/2 of their spacing
+    apart), seeded with random velocities of rms seed; second-order GSPH, c = 2.04"""
+    if layout == "square":
+        count, height, lattice = n * n, 1.0, f"lattice sq {n * n} origin 0.5 0.5 0.0"
+    else:
+        nx = int(round(n * 0.75 ** 0.25))
+        rows = 2 * int(round(n / 0.75 ** 0.25 / 2))
+        count, height = nx * rows, rows * 0.75 ** 0.5 / nx
+        lattice = (f"lattice custom {2 * nx * nx / 3 ** 0.5} a1 1 0 0 a2 0 {3 ** 0.5} 0 a3 0 0 1 "
+                   "basis 0.25 0.25 0 basis 0.75 0.75 0")
+    support = 3.0 if kernel == "gaussian" else 2.0
+    mass = height / count
     lmp = new_lammps()
-    lmp.commands_string(lattice_commands(n, eta=eta, kernel=kernel, margin=1.3) + f"""
+    lmp.commands_string(f"""
+        units lj
+        dimension 2
+        boundary p p p
+        atom_style atomic
+        comm_modify vel yes
+        {lattice}
+        region box block 0 1 0 {height} -0.5 0.5 units box
+        create_box 1 box
+        create_atoms 1 box
+        mass * {mass}
+        neighbor {0.3 / n} bin
+        fix sph all sph/godunov cutoff {support * 2 ** 0.5 * eta * 1.3 / n} eta {eta} kernel {kernel}
         set group all d_u 3.75
-        velocity all set {vx} 0 0 units box
-        variable dvx atom 1e-4*sin(2*PI*(3*x+7*y))
-        variable dvy atom 1e-4*cos(2*PI*(5*x-2*y))
-        velocity all set v_dvx v_dvy 0 sum yes units box
+        velocity all create {mass * seed ** 2 / 2} 4928 dist gaussian mom yes rot no
+        velocity all set {vx} 0 0 sum yes units box
         pair_style godunov/sph order 2
         pair_coeff * * 1.6666666666666667
         fix int all sph/godunov/integrate ccfl 0.3 until {tend}
@@ -100,11 +121,16 @@ def lattice_noise(kernel, eta, vx, n=32, tend=1.0):
     return float(np.sqrt(np.mean((v[:, 0] - vx) ** 2 + v[:, 1] ** 2)))
 
 
-def test_spline_lattice_is_unstable_at_eta_1_and_damped_at_1p2():
-    # The cubic spline under the mutual smoothing W(x, sqrt2 h): seeded with 1e-4, the noise
-    # of a 32 x 32 lattice reaches 1.44e-3 at t = 1 at eta = 1 (grows) and falls to 1.99e-5 at
-    # eta = 1.2 (the Gaussian at 1.5: 1.07e-7); the same to 4 digits when the lattice moves at
-    # vx = 0.5 (Galilean invariance). Bounds: 5 times the seed, and half of it
-    unstable, damped = lattice_noise("spline", 1.0, 0.0), lattice_noise("spline", 1.2, 0.0)
-    assert unstable > 5e-4 and damped < 5e-5
-    assert lattice_noise("spline", 1.2, 0.5) == pytest.approx(damped, rel=1e-3)
+def test_spline_lattice_noise_grows_on_the_square_lattice_and_not_under_the_gaussian():
+    # Random velocity noise of 1e-5 on 32 x 32 at c = 2.04 (the Kelvin-Helmholtz layers' gas),
+    # to t = 1.5. The cubic spline at eta 1.2 under the mutual smoothing W(x, sqrt2 h): on the
+    # square lattice the noise falls, then grows at 0.060 c/dx (3.9 per unit time here, 7.8
+    # on 64 x 64, where it reaches 2.0e-2) to 1.20e-4; on the hexagonal lattice of the same
+    # density it falls to 1.2e-6 by t = 0.5 and grows from there at about half that rate
+    # (3.6e-6 at t = 1.5; 1.0e-4 on 64 x 64). The Gaussian at 1.5 keeps the square lattice's at
+    # 8.7e-7. The same to 1e-10 when the lattice moves at vx = 0.5 (Galilean invariance).
+    # Bounds: 5 times the seed, half of it, and a fifth
+    square, hexagonal = lattice_noise("spline", 1.2), lattice_noise("spline", 1.2, "hex")
+    assert square > 5e-5 and hexagonal < 5e-6
+    assert lattice_noise("gaussian", 1.5) < 2e-6
+    assert lattice_noise("spline", 1.2, vx=0.5) == pytest.approx(square, rel=1e-6)

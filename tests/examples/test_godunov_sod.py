@@ -49,6 +49,8 @@ def run_sod(folder, n, scheme, extra=()):
 #          n = 100   2.576e-2    6.159e-2    2.785e-2
 #   gsph2  n =  50   2.473e-2    9.381e-2    2.924e-2    (shock no)
 #          n = 100   1.727e-2    5.584e-2    1.918e-2
+#   gsph2  n =  50   2.621e-2    9.492e-2    3.015e-2    (centring hancock)
+#          n = 100   1.688e-2    5.141e-2    1.880e-2
 # thresholds 2% above. HLLC's star state averages a rarefaction (tests/unit: p* 20% low on the
 # Sod states), but the pairs of a resolved tube see weak jumps, where it is within 4%: its L1
 # errors are those of the exact solver to 5%.
@@ -66,6 +68,8 @@ MEASURED = {
     ("gsph1hllc", 100): (2.576e-2, 6.159e-2, 2.785e-2),
     ("gsph2noshock", 50): (2.473e-2, 9.381e-2, 2.924e-2),
     ("gsph2noshock", 100): (1.727e-2, 5.584e-2, 1.918e-2),
+    ("gsph2hancock", 50): (2.621e-2, 9.492e-2, 3.015e-2),
+    ("gsph2hancock", 100): (1.688e-2, 5.141e-2, 1.880e-2),
 }
 
 
@@ -85,7 +89,7 @@ def test_sod_l1_errors(sod_runs, key):
 
 
 @pytest.mark.parametrize("scheme", ["gsph1", "gsph2", "gsph2cubic", "gsph2minmod", "sph",
-                                    "gsph2hllc", "gsph1hllc", "gsph2noshock"])
+                                    "gsph2hllc", "gsph1hllc", "gsph2noshock", "gsph2hancock"])
 def test_sod_errors_fall_with_resolution(sod_runs, scheme):
     coarse = l1_errors(sod_runs[(scheme, 50)][0], 0.15)
     fine = l1_errors(sod_runs[(scheme, 100)][0], 0.15)
@@ -96,7 +100,7 @@ def test_sod_errors_fall_with_resolution(sod_runs, scheme):
 def test_second_order_beats_first_order(sod_runs):
     for n in (50, 100):
         first = l1_errors(sod_runs[("gsph1", n)][0], 0.15)
-        for scheme in ("gsph2", "gsph2cubic", "gsph2minmod", "gsph2hllc"):
+        for scheme in ("gsph2", "gsph2cubic", "gsph2minmod", "gsph2hllc", "gsph2hancock"):
             second = l1_errors(sod_runs[(scheme, n)][0], 0.15)
             assert all(second[k] < first[k] for k in ("rho", "v", "p")), scheme
 

@@ -9,7 +9,7 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import EXAMPLES, run_lmp
+from conftest import EXAMPLES, assert_same_columns, run_lmp, run_on_ranks
 from sphgodunov import kh
 from sphgodunov.dumps import read_dump
 from sphgodunov.runs import read_run
@@ -47,6 +47,26 @@ def test_equal_mass_rows_fill_the_square_with_its_mass(n):
     # the seed: M = 0.01 with the particles' volumes m/rho (the profile's rho)
     volume = m / kh.profile(y)[0]
     assert kh.mode_amplitude(x, y, particles["vy"], volume) == pytest.approx(0.01, rel=1e-12)
+
+
+@pytest.mark.parametrize("n", [32, 128])
+def test_hexagonal_rows_are_sqrt3_over_2_of_their_spacing_apart(n):
+    # layout hex: rows of round(0.93 n sqrt(rho)) particles, alternate rows half a spacing apart,
+    # so that neighbouring rows form near-equilateral triangles: the rows' distance over the
+    # mean spacing within the two rows, measured 0.78 to 0.88 (median 0.855 at n = 32, 0.862
+    # at 128; sqrt(3)/2 = 0.866, the rounding of the counts takes the rest); the mass 1.5 to
+    # 4e-14, m within 0.8% of 1/n^2, the seed's M 0.01
+    particles = kh.equal_mass_rows(n, "hex")
+    rows, counts = np.unique(particles["y"], return_counts=True)
+    spacing = 1.0 / counts
+    ratio = np.diff(rows) / (0.5 * (spacing[1:] + spacing[:-1]))
+    assert 0.77 < ratio.min() and ratio.max() < 0.89
+    assert abs(np.median(ratio) - 0.75 ** 0.5) < 0.015
+    assert particles["m"] * len(particles["x"]) == pytest.approx(1.5, abs=1e-12)
+    assert abs(particles["m"] * n * n - 1.0) < 8e-3
+    volume = particles["m"] / kh.profile(particles["y"])[0]
+    assert kh.mode_amplitude(particles["x"], particles["y"], particles["vy"], volume) == \
+        pytest.approx(0.01, rel=1e-12)
 
 
 def test_mode_amplitude_of_a_grid():
@@ -103,3 +123,21 @@ def test_in_kh_records_its_snapshots_and_plot_kh_draws_them(tmp_path):
     assert plot.returncode == 0, plot.stderr
     assert "M / reference - 1 at t = 0.5:" in plot.stdout
     assert (tmp_path / "kh.png").stat().st_size > 10000
+
+
+@pytest.mark.mpi
+@pytest.mark.parametrize("nprocs", [2, 3])
+def test_in_kh_with_hancock_centring_is_independent_of_the_number_of_ranks(tmp_path, nprocs):
+    # the shear layers at n = 24 to t = 0.1 with scheme gsph2hancock (the ghosts' gradients
+    # enter each pair's half step); IDs come from the data file
+    data = tmp_path / "kh.data"
+    kh.write_data(data, kh.equal_mass_rows(24))
+    run_on_ranks(lambda ranks: ["-in", INPUT, "-log", "none", "-nocite", "-var", "data", str(data),
+                                "-var", "n", "24", "-var", "tend", "0.1", "-var", "scheme",
+                                "gsph2hancock", "-var", "out", str(tmp_path / f"np{ranks}")],
+                 nprocs, cwd=os.path.dirname(INPUT))
+    dumps = {ranks: read_dump(str(tmp_path / f"np{ranks}" / "kh_gsph2hancock_24.dump"))
+             for ranks in (1, nprocs)}
+    # measured largest differences (x, y, vx, vy, rho, u): 2.2e-16, 1.7e-16, 5.6e-16, 5.7e-16,
+    # 3.1e-15, 2.2e-15 on 2 ranks; 2.2e-16, 2.2e-16, 6.7e-16, 5.9e-16, 2.2e-15, 3.1e-15 on 3
+    assert_same_columns(dumps[1], dumps[nprocs], ("x", "y", "vx", "vy", "d_rho", "d_u"), 1e-13)

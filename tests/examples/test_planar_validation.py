@@ -204,20 +204,21 @@ def test_density_contrast_gsph_against_standard_sph(tmp_path):
 # ---- the numerical viscosity of each scheme ----------------------------------------------
 
 # Given a shear layer with nu = 1e-4 at n = 16 and hydrodynamics, the fitted viscosity of its
-# spreading to 0.01 t_nu is (measured) 5.37e-3 for GSPH order 1, 1.87e-3 for order 2 and
+# spreading to 0.01 t_nu is (measured) 5.37e-3 for GSPH order 1, 1.87e-3 for order 2, 9.56e-4
+# for order 2 with centring hancock (without the c^2 dt / 8 of Inutsuka's time-centring) and
 # 4.12e-3 for standard SPH with alpha 1, beta 2: each far above the nu of the run, and second
-# order the least. Thresholds 3% off.
+# order with MUSCL-Hancock the least. Thresholds 3% off.
 def test_numerical_viscosity_of_each_scheme(tmp_path):
     fitted = {}
-    for method, order in (("godunov", 1), ("godunov", 2), ("standard", 2)):
-        case = next(c for c in cases(fast=True) if c.group == "numerical_viscosity"
-                    and c.variables["method"] == method and c.variables["order"] == order)
-        variables = {k: v for k, v in case.variables.items()}
-        result = run_input(TWO_LAYERS, tmp_path / f"{method}{order}", [0.01], **variables)
-        fitted[method, order] = fitted_viscosity(case, result[0.01], 0.01)
-    assert 5.2e-3 < fitted["godunov", 1] < 5.55e-3
-    assert 1.81e-3 < fitted["godunov", 2] < 1.93e-3
-    assert 4.0e-3 < fitted["standard", 2] < 4.25e-3
+    for case in cases(fast=True):
+        if case.group == "numerical_viscosity":
+            result = run_input(TWO_LAYERS, tmp_path / case.name, [0.01], **case.variables)
+            fitted[case.name.split("_")[2]] = fitted_viscosity(case, result[0.01], 0.01)
+    assert sorted(fitted) == ["godunov1", "godunov2", "godunov2hancock", "standard"]
+    assert 5.2e-3 < fitted["godunov1"] < 5.55e-3
+    assert 1.81e-3 < fitted["godunov2"] < 1.93e-3
+    assert 9.27e-4 < fitted["godunov2hancock"] < 9.85e-4
+    assert 4.0e-3 < fitted["standard"] < 4.25e-3
 
 
 # ---- the suite's command -----------------------------------------------------------------

@@ -26,6 +26,7 @@ def uniform_state(lmp, pair, n=24, velocity=(0.0, 0.0), disorder=0.0, coeff="* *
 
 @pytest.mark.parametrize("pair", ["godunov/sph order 1", "godunov/sph order 2",
                                   "godunov/sph order 2 volume cubic", "godunov/sph volume point",
+                                  "godunov/sph order 2 centring hancock",
                                   "sph/standard", "godunov/sph isothermal 1.0"])
 def test_uniform_state_feels_no_force(lmp, pair):
     coeff = "* *" if "isothermal" in pair else "* * 1.4"
@@ -56,7 +57,8 @@ def disordered_shear_forces(earlier, pair, coeff="* * 1.4"):
     return result
 
 
-@pytest.mark.parametrize("pair", ["godunov/sph order 1", "godunov/sph order 2", "sph/standard"])
+@pytest.mark.parametrize("pair", ["godunov/sph order 1", "godunov/sph order 2",
+                                  "godunov/sph order 2 centring hancock", "sph/standard"])
 def test_pair_terms_cancel_on_disordered_particles(pair):
     # Given a disordered, moving particle set, sum_i m_i a_i = 0 and sum_i m_i de_i/dt = 0
     # (momentum and energy exchanged pair by pair): measured at most 2.2e-16 relative to sum |.|
@@ -127,7 +129,8 @@ def test_signal_speed_limit_counts_the_approach_of_each_pair(lmp, pair):
                                   "sph/standard alpha 0.5", "godunov/sph order 2 tolerance 1e-8",
                                   "godunov/sph order 2 limiter pairwise volume cubic",
                                   "godunov/sph order 2 limiter minmod",
-                                  "godunov/sph order 2 shock no limiter minmod"])
+                                  "godunov/sph order 2 shock no limiter minmod",
+                                  "godunov/sph order 2 centring hancock limiter pairwise"])
 def test_hydro_restart_continues_like_one_run(tmp_path, pair):
 
     coeff = {"isothermal": "* *", "tait": "* * 1.0 1.0 7.0",
@@ -171,6 +174,7 @@ def test_hydro_restart_continues_like_one_run(tmp_path, pair):
 
 @pytest.mark.parametrize("pair, options", [
     ("godunov/sph", "order 1 limiter minmod shock no solver hllc volume cubic tolerance 1e-3"),
+    ("godunov/sph", "centring hancock"),
     ("godunov/sph", "isothermal 0.7"),
     ("sph/standard", "alpha 0.3 beta 0.5")])
 def test_repeated_pair_style_line_starts_from_the_defaults(pair, options):
@@ -193,3 +197,44 @@ def test_isothermal_line_after_an_ideal_gas_keeps_no_gamma():
                                           "godunov/sph isothermal 0.7", coeff=None)
     assert np.array_equal(force, fresh[0])
     assert np.abs(rate).max() == 0.0
+
+
+def inviscid_shear_decay(centring, dt, n=32, amplitude=1e-3, tend=1.0):
+    """The rate nu = -ln(A(tend)/A(0))/(k^2 tend) at which the sine shear v_x = A sin(2 pi y)
+    of an n x n lattice (rho = 1, c = 1, inviscid) decays under second-order GSPH at a fixed
+    step dt: the scheme's numerical shear viscosity."""
+    lmp = new_lammps()
+    gamma = 5.0 / 3.0
+    periodic_lattice(lmp, n, eta=1.0, margin=1.3)
+    lmp.commands_string(f"""
+        set group all d_u {1.0 / (gamma * (gamma - 1.0))}
+        variable vx atom {amplitude}*sin(2*PI*y)
+        velocity all set v_vx 0 0 units box
+        pair_style godunov/sph order 2 centring {centring}
+        pair_coeff * * {gamma}
+        fix int all sph/godunov/integrate adapt no
+        timestep {dt}
+        variable projection atom vx*sin(2*PI*y)
+        compute amplitude all reduce sum v_projection
+        thermo_style custom step c_amplitude
+        run 0
+    """)
+    start = lmp.extract_compute("amplitude", 0, 0)
+    lmp.command(f"run {int(round(tend / dt))}")
+    end = lmp.extract_compute("amplitude", 0, 0)
+    lmp.close()
+    return -np.log(end / start) / ((2.0 * np.pi) ** 2 * tend)
+
+
+def test_inutsuka_centring_adds_the_shear_viscosity_c2_dt_over_8():
+    # Inutsuka's time-centring traces a shear's velocity change along each pair axis as a 1D
+    # compression and adds the viscosity nu = c^2 dt / (2 (d + 2)), c^2 dt / 8 in 2D
+    # (docs/theory.md, "Time-centring"); MUSCL-Hancock does not. Measured on the lattice
+    # (n = 32, c = 1, t = 1): the difference 4.5997e-4 at dt = 0.004 and 2.2998e-4 at 0.002,
+    # 0.920 of c^2 dt / 8 at both (the kernel's smoothing of the sine and the zeroed slopes at
+    # its extrema; 0.922 at n = 64), in ratio 2.0001. Bounds: 0.90 to 0.94, ratio to 0.2%
+    differences = {}
+    for dt in (0.004, 0.002):
+        differences[dt] = inviscid_shear_decay("inutsuka", dt) - inviscid_shear_decay("hancock", dt)
+        assert 0.90 < differences[dt] / (dt / 8.0) < 0.94, (dt, differences[dt])
+    assert differences[0.004] / differences[0.002] == pytest.approx(2.0, rel=2e-3)

@@ -10,6 +10,7 @@
 #include "sph_riemann.h"
 #include "sph_rkl2.h"
 #include "sph_slope_limiter.h"
+#include "sph_time_centring.h"
 #include "sph_viscous_stress.h"
 #include "sph_volume.h"
 
@@ -642,6 +643,50 @@ static void limiter_tests()
         "dispatch minmod", 0.0, 0.0);
 }
 
+// sph_time_centring.h: the states of a pair (j left at s = 0, i right at s = Delta) at the
+// interface s = Delta/2, half a step dt/2 ahead
+static void time_centring_tests()
+{
+  const double Delta = 0.1, half_dt = 0.01, c = 2.0, rho = 1.5, P = 3.0;
+  // a linear shear v_x = g y seen on a pair axis at 45 degrees: u = v . e changes by
+  // e_x e_y g along e, with div v = 0 and no pressure gradient
+  const double g = 0.8, slope_u = 0.5 * g;
+  const FluidState slope{0.0, slope_u, 0.0};
+  const FluidState qj{rho, 0.0, P}, qi{rho, slope_u * Delta, P};
+  const FluidState hj = hancock_interface_state(qj, slope, 1.0, Delta, c, 0.0, 0.0, half_dt);
+  const FluidState hi = hancock_interface_state(qi, slope, -1.0, Delta, c, 0.0, 0.0, half_dt);
+  check_below("hancock: a shear meets the solver with no jump", std::fabs(hi.u - hj.u), 1e-17);
+  check(hi.rho == rho && hi.p == P, "hancock: a shear changes neither rho nor P", hi.p, P);
+  // Inutsuka (2002) traces it as a 1D compression: a jump of slope c dt
+  const FluidState tj = inutsuka_interface_state(qj, slope, 1.0, Delta, c, half_dt);
+  const FluidState ti = inutsuka_interface_state(qi, slope, -1.0, Delta, c, half_dt);
+  check_below("inutsuka: a shear's jump is slope c dt",
+              std::fabs(ti.u - tj.u - slope_u * c * 2.0 * half_dt), 1e-17);
+  check_below("inutsuka: q + side slope (Delta/2 - c dt/2)",
+              std::fabs(tj.u - slope_u * (0.5 * Delta - c * half_dt)), 1e-17);
+  // a uniform compression div v = -3 along e (1D): rho and P rise by rho div dt/2 and
+  // rho c^2 div dt/2 in both particles; a pressure gradient 4 along e slows u by 4/rho dt/2
+  const double div = -3.0, grad_p = 4.0;
+  const FluidState q{rho, 0.25, P}, compression{0.0, div, grad_p};
+  const FluidState hc = hancock_interface_state(q, compression, -1.0, Delta, c, div, grad_p,
+                                                half_dt);
+  check_below("hancock: rho + rho div dt/2", std::fabs(hc.rho - (rho + 3.0 * rho * half_dt)),
+              1e-15);
+  check_below("hancock: u - grad p/rho dt/2 - slope Delta/2",
+              std::fabs(hc.u - (0.25 - 4.0 / rho * half_dt + 3.0 * 0.5 * Delta)), 1e-15);
+  check_below("hancock: P + rho c^2 div dt/2 - slope Delta/2",
+              std::fabs(hc.p - (P + 3.0 * rho * c * c * half_dt - 4.0 * 0.5 * Delta)), 1e-15);
+  // in a right-moving sound wave (u' = P'/(rho c)) the two forms bring the left particle's
+  // same state to the interface: the wave reaches it from j's side
+  const double dP = 0.2;    // P' along e
+  const FluidState wave{0.0, dP / (rho * c), dP};
+  const FluidState wj_h = hancock_interface_state(qj, wave, 1.0, Delta, c, dP / (rho * c),
+                                                  dP, half_dt);
+  const FluidState wj_t = inutsuka_interface_state(qj, wave, 1.0, Delta, c, half_dt);
+  check_below("right-moving wave: hancock u = inutsuka u", std::fabs(wj_h.u - wj_t.u), 1e-16);
+  check_below("right-moving wave: hancock P = inutsuka P", std::fabs(wj_h.p - wj_t.p), 1e-15);
+}
+
 // the relative-speed scale: min h/|dv| over the pairs that move against each other, infinite
 // without them
 static void relative_speed_tests()
@@ -943,6 +988,7 @@ int main(int argc, char **argv)
                 {"gradient_correction", gradient_correction_tests},
                 {"eos", eos_tests},
                 {"slope_limiter", limiter_tests},
+                {"time_centring", time_centring_tests},
                 {"relative_speed", relative_speed_tests},
                 {"rkl2", rkl2_tests}};
   bool found = argc < 2;
