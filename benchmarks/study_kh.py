@@ -33,8 +33,12 @@ SETTINGS = {
         "in.kh", {"scheme": "gsph2hancock", "kernel": "spline", "eta": 1.2}, "atomic", "square"),
     "godunov/sph order 2 centring hancock, kernel spline, eta 1.2, hexagonal rows": (
         "in.kh", {"scheme": "gsph2hancock", "kernel": "spline", "eta": 1.2}, "atomic", "hex"),
+    "godunov/sph order 2 centring hancock, eta 1.0, hexagonal rows": (
+        "in.kh", {"scheme": "gsph2hancock", "eta": 1.0}, "atomic", "hex"),
     "sph/standard (alpha 1, beta 2)": ("in.kh", {"scheme": "sph"}, "atomic", "square"),
+    "sph/standard (alpha 1, beta 2), hexagonal rows": ("in.kh", {"scheme": "sph"}, "atomic", "hex"),
     "LAMMPS sph/idealgas": ("in.kh.lammps-sph", {}, "sph", "square"),
+    "LAMMPS sph/idealgas, hexagonal rows": ("in.kh.lammps-sph", {}, "sph", "hex"),
 }
 
 
@@ -103,19 +107,26 @@ def main():
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    figure, axes = plt.subplots(1, len(set(r["n"] for r in rows)), figsize=(15, 4.5),
+    figure, axes = plt.subplots(1, len(set(r["n"] for r in rows)), figsize=(15, 6.5),
                                 sharey=True, squeeze=False)
+    # one colour per setting in every panel, in the order of SETTINGS
+    colours = {name: plt.get_cmap("tab10")(k % 10) for k, name in enumerate(SETTINGS)}
     for axis, n in zip(axes[0], sorted(set(r["n"] for r in rows))):
         axis.semilogy(ref_t, ref_mode, "k-", lw=2, label=f"grid reference (pyro, {ref_n}^2)")
         for row in rows:
             if row["n"] == n:
-                axis.semilogy(row["t"], row["mode"], label=row["setting"])
+                axis.semilogy(row["t"], row["mode"], color=colours[row["setting"]],
+                              label=row["setting"])
         axis.set_title(f"n = {n} (particles per unit length at rho = 1)")
         axis.set_xlabel("t")
         axis.grid(True, which="both", alpha=0.3)
     axes[0][0].set_ylabel("mode amplitude M (McNally et al. 2012, eqs. 4-7)")
-    axes[0][-1].legend(fontsize=8)
-    figure.tight_layout()
+    labels = {}
+    for axis in axes[0]:
+        for line in axis.get_lines():
+            labels.setdefault(line.get_label(), line)
+    figure.legend(list(labels.values()), list(labels), loc="lower center", ncol=2, fontsize=9)
+    figure.tight_layout(rect=(0, 0.27, 1, 1))
     path = os.path.join(args.out, "kh_mode.png")
     figure.savefig(path, dpi=110)
     print(f"wrote {path}")

@@ -125,6 +125,34 @@ def test_in_kh_records_its_snapshots_and_plot_kh_draws_them(tmp_path):
     assert (tmp_path / "kh.png").stat().st_size > 10000
 
 
+def kinetic_energy_lost(tmp_path, scheme, n=24, tend=0.5):
+    """The fraction of the kinetic energy in.kh turns into heat by tend, on hexagonal rows with
+    the Gaussian at eta 1 (the validation's nearest setting), and the last thermo row."""
+    data = tmp_path / "kh.data"
+    kh.write_data(data, kh.equal_mass_rows(n, "hex"))
+    result = run_lmp(["-in", INPUT, "-log", "none", "-nocite", "-var", "data", str(data),
+                      "-var", "n", str(n), "-var", "tend", str(tend), "-var", "scheme", scheme,
+                      "-var", "eta", "1.0", "-var", "out", str(tmp_path / scheme)],
+                     cwd=os.path.dirname(INPUT))
+    assert result.returncode == 0, result.stdout[-2000:]
+    rows = kh.thermo_rows(result.stdout)
+    return 1.0 - rows[-1]["KinEng"] / rows[0]["KinEng"], rows[0], rows[-1]
+
+
+def test_hancock_centring_dissipates_less_of_the_shear_than_inutsuka_s(tmp_path):
+    # n = 24 to t = 0.5: the default (Inutsuka's tracing, with its shear viscosity c^2 dt / 8)
+    # turns 10.716% of the kinetic energy into heat, centring hancock 7.707% (0.719 of it);
+    # both keep the total energy to the 15 digits printed. Bounds: 2% about each, ratio 0.75
+    lost = {}
+    for scheme in ("gsph2", "gsph2hancock"):
+        lost[scheme], first, last = kinetic_energy_lost(tmp_path, scheme)
+        assert last["Time"] == pytest.approx(0.5, abs=1e-12)
+        assert last["v_etot"] == pytest.approx(first["v_etot"], rel=1e-13)
+    assert lost["gsph2"] == pytest.approx(0.10716, rel=0.02)
+    assert lost["gsph2hancock"] == pytest.approx(0.07707, rel=0.02)
+    assert lost["gsph2hancock"] < 0.75 * lost["gsph2"]
+
+
 @pytest.mark.mpi
 @pytest.mark.parametrize("nprocs", [2, 3])
 def test_in_kh_with_hancock_centring_is_independent_of_the_number_of_ranks(tmp_path, nprocs):
