@@ -5,7 +5,7 @@ omega = c k, and the total energy, through the whole particle code."""
 import numpy as np
 import pytest
 
-from conftest import assert_same_columns, lattice_commands, new_lammps, run_on_ranks, wave_setup
+from conftest import assert_same_columns, new_lammps, run_on_ranks, wave_setup
 from sphgodunov.dumps import read_dump
 
 
