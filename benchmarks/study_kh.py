@@ -33,6 +33,10 @@ SETTINGS = {
         "in.kh", {"scheme": "gsph2hancock", "kernel": "spline", "eta": 1.2}, "atomic", "square"),
     "godunov/sph order 2 centring hancock, kernel spline, eta 1.2, hexagonal rows": (
         "in.kh", {"scheme": "gsph2hancock", "kernel": "spline", "eta": 1.2}, "atomic", "hex"),
+    "godunov/sph order 2, eta 1.0, hexagonal rows": (
+        "in.kh", {"scheme": "gsph2", "eta": 1.0}, "atomic", "hex"),
+    "godunov/sph order 2 centring hancock, eta 1.0": (
+        "in.kh", {"scheme": "gsph2hancock", "eta": 1.0}, "atomic", "square"),
     "godunov/sph order 2 centring hancock, eta 1.0, hexagonal rows": (
         "in.kh", {"scheme": "gsph2hancock", "eta": 1.0}, "atomic", "hex"),
     "sph/standard (alpha 1, beta 2)": ("in.kh", {"scheme": "sph"}, "atomic", "square"),
@@ -109,14 +113,15 @@ def main():
     import matplotlib.pyplot as plt
     figure, axes = plt.subplots(1, len(set(r["n"] for r in rows)), figsize=(15, 6.5),
                                 sharey=True, squeeze=False)
-    # one colour per setting in every panel, in the order of SETTINGS
-    colours = {name: plt.get_cmap("tab10")(k % 10) for k, name in enumerate(SETTINGS)}
+    # one colour and line style per setting in every panel, in the order of SETTINGS
+    styles = {name: dict(color=plt.get_cmap("tab10")(k % 10), ls="-" if k < 10 else "--")
+              for k, name in enumerate(SETTINGS)}
     for axis, n in zip(axes[0], sorted(set(r["n"] for r in rows))):
         axis.semilogy(ref_t, ref_mode, "k-", lw=2, label=f"grid reference (pyro, {ref_n}^2)")
         for row in rows:
             if row["n"] == n:
-                axis.semilogy(row["t"], row["mode"], color=colours[row["setting"]],
-                              label=row["setting"])
+                axis.semilogy(row["t"], row["mode"], label=row["setting"],
+                              **styles[row["setting"]])
         axis.set_title(f"n = {n} (particles per unit length at rho = 1)")
         axis.set_xlabel("t")
         axis.grid(True, which="both", alpha=0.3)

@@ -309,7 +309,8 @@ void PairGodunovSPH::add_hydro_forces(const Kernel &)
           SPHGodunov::inutsuka_velocity_slopes(slope_v_i, slope_v_j, r, c_i + c[j]);
         }
         if (!shock_switch || std::min(c_i, c[j]) >= 3.0 * (vL - vR)) {
-          // time-centred states at the interface s* = 0
+          // time-centred states at the interface s* = 0 (sph_time_centring.h; docs/theory.md,
+          // "Time-centring")
           const FluidState slope_j{slope_rho_j, slope_v_j, slope_p_j};
           const FluidState slope_i{slope_rho_i, slope_v_i, slope_p_i};
           FluidState L2, R2;
