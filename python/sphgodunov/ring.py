@@ -89,6 +89,66 @@ def score(snap, tau, nu, tau0=0.016):
             "scatter": float(np.sqrt(np.mean((snap["d_rho"][ring] - median_at) ** 2)) / exact_peak)}
 
 
+def column_density(r, m, radii, width):
+    """The surface density of a vertically resolved disc at the given radii: the particles'
+    mass m smoothed in R by a Gaussian of the given width, Sigma(R) = sum_i m K(R - R_i) /
+    (2 pi R). Rings sampled by whole annuli need it: a bin narrower than the annuli' spacing
+    alternates between full and empty."""
+    r = np.asarray(r)
+    radii = np.asarray(radii)
+    kernel = np.exp(-0.5 * ((radii[:, None] - r[None, :]) / width) ** 2)
+    return m * kernel.sum(axis=1) / (np.sqrt(2.0 * np.pi) * width * 2.0 * np.pi * radii)
+
+
+def smoothed_ring_density(radii, tau, width, r0=1.0):
+    """Eq. (42) smoothed in R as column_density smooths the particles: the reference that
+    the 3D ring's Sigma is measured against."""
+    fine = np.linspace(1e-3, 3.0, 6001)
+    mass = 2.0 * np.pi * fine * ring_surface_density(fine, tau, r0=r0) * (fine[1] - fine[0])
+    kernel = np.exp(-0.5 * ((np.asarray(radii)[:, None] - fine[None, :]) / width) ** 2)
+    return (kernel * mass).sum(axis=1) / (np.sqrt(2.0 * np.pi) * width * 2.0 * np.pi
+                                          * np.asarray(radii))
+
+
+def column_score(snap, m, tau, nu, tau0=0.016, width=0.02):
+    """The numbers of score for a 3D snapshot, from the column density (column_density and
+    the equally smoothed eq. 42): peak radius and height, FWHM, the fitted tau and viscosity,
+    and the rms Sigma error where Sigma > Sigma_peak/10."""
+    from scipy.optimize import minimize_scalar
+    radii = np.linspace(0.4, 1.8, 281)
+    sigma = column_density(snap["r"], m, radii, width)
+    exact = smoothed_ring_density(radii, tau, width)
+    peak_r, peak, fwhm = peak_and_width(radii, sigma)
+    exact_peak_r, exact_peak, exact_fwhm = peak_and_width(radii, exact)
+    use = sigma > 0.1 * sigma.max()
+    tau_fit = minimize_scalar(
+        lambda t: np.sum((smoothed_ring_density(radii[use], t, width) - sigma[use]) ** 2),
+        bounds=(0.5 * tau0, 4.0 * tau), method="bounded").x
+    ring = exact > 0.1 * exact_peak
+    return {"peak_r": peak_r, "peak_r_exact": exact_peak_r, "peak": peak,
+            "peak_exact": exact_peak, "fwhm": fwhm, "fwhm_exact": exact_fwhm,
+            "tau_fit": tau_fit,
+            "nu_fit": nu * (tau_fit - tau0) / (tau - tau0) if tau > tau0 else nu,
+            "sigma_rms": float(np.sqrt(np.mean((sigma - exact)[ring] ** 2)) / exact_peak)}
+
+
+def scale_heights(snap, cs, bands=((0.8, 0.9), (0.9, 1.1), (1.1, 1.2)), gm=1.0):
+    """sqrt(<z^2>) of the particles in radial bands over that of the isothermal column in
+    vertical balance (sphgodunov.disc.isothermal_column at the particles' radii): 1 where the
+    disc keeps the vertical structure of c_s/Omega."""
+    from .disc import isothermal_column
+    ratios = []
+    for lo, hi in bands:
+        inside = (snap["r"] > lo) & (snap["r"] < hi)
+        reference = []
+        for radius in np.linspace(lo, hi, 9):
+            z, f = isothermal_column(radius, cs, gm)
+            reference.append(np.trapezoid(z * z * f, z) / np.trapezoid(f, z))
+        expected = np.interp(snap["r"][inside], np.linspace(lo, hi, 9), reference)
+        ratios.append(float(np.sqrt(np.mean(snap["z"][inside] ** 2) / np.mean(expected))))
+    return ratios
+
+
 def median_torque(snaps, mass, clock_nu, tau0=0.016, gm=1.0):
     """The torque across the ring's Lagrangian median: the particles that start inside the
     median radius (of the first snapshot) lose angular momentum L_inner(t) only through the

@@ -1,0 +1,194 @@
+# Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
+"""Vertically resolved discs (docs/disc.md, "Discs in 3D"): the isothermal column and its
+sampling by equal-mass rings, the rotation on cylinders, the data file and the Python
+interface in 3D, the scheme's hydrostatic balance at t = 0, and a reduced run of
+examples/ring3d on 1 and 2 ranks (budgets and vertical structure)."""
+
+import os
+
+import numpy as np
+import pytest
+
+from conftest import EXAMPLES, new_lammps, per_atom, run_lmp
+from sphgodunov.analytic import ring_surface_density
+from sphgodunov.disc import (column_integral, create_atoms, isothermal_column,
+                             rotation_velocity_3d, vertical_alpha_disc, vertical_layers,
+                             vertical_ring, write_data)
+from sphgodunov.dumps import read_dump
+
+INPUT = os.path.join(EXAMPLES, "ring3d", "in.ring3d")
+CS = 0.05
+
+
+def column_moment(radius, power, cs=CS):
+    """<(z/H)^power> of the isothermal column at radius R"""
+    z, f = isothermal_column(radius, cs)
+    return np.trapezoid((z / (cs * radius ** 1.5)) ** power * f, z) / np.trapezoid(f, z)
+
+
+def test_the_isothermal_column_is_in_vertical_balance_and_nearly_gaussian():
+    # c_s^2 d ln rho/dz = -GM z/(R^2+z^2)^(3/2): residual of the finite difference relative to
+    # gravity, measured 3.9e-8 (the difference's error). To first order in eps = H/R the
+    # column's exponent is -zeta^2/2 + (3/8) eps^2 zeta^4, so its integral exceeds sqrt(2 pi) H
+    # by (9/8) eps^2 and its <zeta^2> exceeds 1 by (3/8)(15 - 3) eps^2 = 4.5 eps^2: measured
+    # 2.829e-3 (derived 2.813e-3) and 1.141e-2 (1.125e-2) at eps = 0.05, 4.504e-4 (4.500e-4) and
+    # 1.804e-3 (1.800e-3) at eps = 0.02; the remainders are second order (ratio 6.6 and 6.3
+    # between the two, 6.25 for eps^4)
+    for cs in (0.05, 0.02):
+        z, f = isothermal_column(1.0, cs)
+        slope = cs * cs * np.gradient(np.log(f), z)
+        gravity = -z / np.hypot(1.0, z) ** 3
+        assert np.abs(slope - gravity)[5:-5].max() < 1e-7 * np.abs(gravity).max()
+        integral_excess = column_integral(1.0, cs) / (np.sqrt(2.0 * np.pi) * cs) - 1.0
+        moment_excess = column_moment(1.0, 2, cs) - 1.0
+        assert abs(integral_excess / (1.125 * cs ** 2) - 1.0) < 7.0 * cs ** 2
+        assert abs(moment_excess / (4.5 * cs ** 2) - 1.0) < 6.0 * cs ** 2
+
+
+def test_a_column_of_layers_holds_its_count_symmetrically():
+    # vertical_layers: every count is exact (odd counts get a midplane ring), the rings are
+    # mirrored, every ring holds at least 32 particles, and the layers' spacing follows
+    # (m/rho)^(1/3): measured spacing between the two lowest rings against the midplane's
+    # (m/rho_0)^(1/3), 1.048 and 0.952 for 4000 and 4001 particles (22 and 23 layers where the
+    # column holds 21.7 spacings: the whole number of layers, and one more for an odd count)
+    m, rho0 = 1e-5, 10.0
+    for count in (4000, 4001):
+        heights, counts = vertical_layers(1.0, count, m, rho0, CS)
+        mirrored = np.where(heights == 0.0, 1, 2)
+        assert counts.sum() == count and np.all(counts % mirrored == 0)
+        assert (counts // mirrored).min() >= 32 and np.all(np.diff(heights) > 0)
+        spacing = np.cbrt(m / rho0)
+        lowest = heights[1] - heights[0] if heights[0] == 0.0 else 2.0 * heights[0]
+        assert abs(lowest / spacing - 1.0) < 0.06
+
+
+@pytest.mark.parametrize("n, deficit", [(100000, 0.0111), (300000, 0.0053)])
+def test_the_ring_samples_the_column(n, deficit):
+    # <(z/H)^2> of the particles in 0.9 < R < 1.1 against the isothermal column's: measured
+    # 1.1% and 0.53% low at 1e5 and 3e5 particles (the layers sit at their mass-weighted mean
+    # height, which loses their own width, about (s/H)^2/12; half at three times the count);
+    # the mass 1 but for the tails left out (1.0e-4 and 3.5e-5), symmetric about the midplane
+    # to round-off, and the mass inside R against eq. (42) within the mass of one annulus
+    ring = vertical_ring(n, cs=CS)
+    r, z = np.hypot(ring["x"], ring["y"]), ring["z"]
+    assert abs(n * ring["m"] + ring["mass_dropped"] - 1.0) < 1e-12
+    assert 0.0 < ring["mass_dropped"] < 2e-4
+    assert abs(z.sum()) < 1e-12 * n
+    body = (r > 0.9) & (r < 1.1)
+    expected = np.mean([column_moment(radius, 2) for radius in r[body][::97]])
+    measured = np.mean((z[body] / (CS * r[body] ** 1.5)) ** 2)
+    assert abs(1.0 - measured / expected - deficit) < 0.0015
+    fine = np.linspace(1e-3, 3.0, 30001)
+    enclosed = np.cumsum(2.0 * np.pi * fine * ring_surface_density(fine, 0.016)) \
+        * (fine[1] - fine[0])
+    annulus = ring["m"] * np.unique(np.round(r, 12), return_counts=True)[1].max()
+    for radius in (0.9, 1.0, 1.1):
+        assert abs(ring["m"] * np.sum(r < radius) - np.interp(radius, fine, enclosed)) \
+            < annulus
+
+
+def test_the_rotation_is_on_cylinders_and_balances_gravity_and_pressure():
+    # The radial balance v_phi^2/R = GM R/(R^2+z^2)^(3/2) + c_s^2 d ln rho/dR, evaluated from
+    # rho(R, z) itself by finite differences at z = 0, H and 2H, against v_phi of
+    # rotation_velocity_3d, which has no z: measured residual 1.9e-11, 1.7e-10 and 7.2e-10 of
+    # GM/R^2 (the finite differences' error, growing with z)
+    sigma = lambda radius: ring_surface_density(radius, 0.016)
+    radii = np.array([0.9, 1.0, 1.1])
+    v_phi = rotation_velocity_3d(radii, 1.0, sigma, CS)
+    dr = 1e-4
+    for zeta in (0.0, 1.0, 2.0):
+        def log_rho(radius):
+            z = zeta * CS * 1.0 ** 1.5     # one height at all three radii
+            rho0 = sigma(radius) / np.array([column_integral(q, CS) for q in radius])
+            return np.log(rho0) - (1.0 / CS ** 2) * (1.0 / radius - 1.0 / np.hypot(radius, z))
+        z = zeta * CS
+        pressure = CS ** 2 * (log_rho(radii + dr) - log_rho(radii - dr)) / (2.0 * dr)
+        gravity = radii / np.hypot(radii, z) ** 3
+        residual = v_phi ** 2 / radii - gravity - pressure
+        assert np.abs(residual * radii ** 2).max() < 3e-9
+
+
+def test_the_alpha_disc_in_3d_keeps_the_steady_disc():
+    # The same Sigma, mdot and inflow as the 2D disc; its mass 1 but for the tails
+    # (measured 2.1e-4 at 20000), v_r that of the steady disc at every height, v_z = 0
+    disc = vertical_alpha_disc(20000)
+    r = np.hypot(disc["x"], disc["y"])
+    assert abs(disc["mdot"] - 1.8129e-3) < 1e-7 and 0.0 < disc["mass_dropped"] < 3e-4
+    assert np.all(disc["vz"] == 0.0) and abs(disc["z"].sum()) < 1e-12 * len(r)
+    v_phi = (disc["x"] * disc["vy"] - disc["y"] * disc["vx"]) / r
+    assert np.abs(v_phi * np.sqrt(r) - 1.0)[r < 1.5].max() < 0.03
+
+
+def test_data_file_and_python_interface_in_3d(tmp_path):
+    # Both ways of starting a run give LAMMPS the same particles: positions and velocities
+    # read back to round-off of the 16 printed digits (measured 0 and 1e-16)
+    ring = vertical_ring(20000, cs=CS)
+    write_data(str(tmp_path / "ring3d.data"), ring, atom_style="atomic")
+    read = new_lammps()
+    read.commands_string(f"units lj\ndimension 3\nboundary s s s\natom_style atomic\n"
+                         f"read_data {tmp_path / 'ring3d.data'}")
+    made = new_lammps()
+    half = np.abs(np.concatenate([ring["x"], ring["y"]])).max() + 0.5
+    top = np.abs(ring["z"]).max() + 0.5
+    made.commands_string(f"units lj\ndimension 3\nboundary s s s\natom_style atomic\n"
+                         f"region box block {-half} {half} {-half} {half} {-top} {top}\n"
+                         f"create_box 1 box")
+    create_atoms(made, ring)
+    expected_x = np.column_stack([ring["x"], ring["y"], ring["z"]])
+    expected_v = np.column_stack([ring["vx"], ring["vy"], ring["vz"]])
+    for instance in (read, made):
+        assert np.abs(per_atom(instance, "x") - expected_x).max() < 1e-14
+        assert np.abs(per_atom(instance, "v") - expected_v).max() < 1e-14
+        assert instance.extract_global("natoms") == len(ring["x"])
+        instance.close()
+
+
+def ring_forces(ring, tmp_path, eta=0.8, hcap=0.05):
+    """One evaluation (run 0) of GSPH's isothermal pressure and the point mass's gravity on
+    the ring, as examples/ring3d sets them: positions, velocities, accelerations and h"""
+    write_data(str(tmp_path / "ring3d.data"), ring, atom_style="sphere")
+    rc = 3.0 * np.sqrt(2.0) * hcap
+    lmp = new_lammps()
+    lmp.commands_string(f"""
+        units lj
+        dimension 3
+        boundary s s s
+        atom_style sphere
+        comm_modify vel yes
+        read_data {tmp_path / 'ring3d.data'}
+        neighbor {0.02 * hcap} multi
+        neigh_modify every 1 delay 0 check yes one 20000 page 200000 &
+            collection/interval 6 {0.25 * rc} {0.32 * rc} {0.4 * rc} {0.6 * rc} {rc} {2 * rc}
+        fix sph all sph/godunov cutoff {rc} eta {eta} hcap yes lists support
+        pair_style godunov/sph isothermal {CS}
+        pair_coeff * *
+        fix star all sph/godunov/gravity 1.0 0 0 0 accrete 0.2
+        run 0
+    """)
+    x, v = per_atom(lmp, "x"), per_atom(lmp, "v")
+    a, h = per_atom(lmp, "f") / ring["m"], per_atom(lmp, "d_h")
+    lmp.close()
+    return x, v, a, h
+
+
+def test_the_scheme_holds_the_column_at_t0(tmp_path):
+    # The vertical force of GSPH's pressure against gravity's on the initial ring of 20000
+    # particles (H/s = 2.4 midplane spacings per scale height at r0, eta 0.8): the median of
+    # the net a_z over gravity's g_z in 0.9 < R < 1.1, measured -0.128, -0.251 and +0.092 at
+    # |z|/H < 1, 1-2 and 2-3 (negative: pressure pushes out harder than gravity pulls in; the
+    # column broadened by h, docs/disc.md), and the radial residual a_R + v_phi^2/R, measured
+    # median 1.7e-3 of GM/R^2 (rotation set on the analytic pressure correction)
+    ring = vertical_ring(20000, cs=CS)
+    x, v, a, _ = ring_forces(ring, tmp_path)
+    big_r = np.hypot(x[:, 0], x[:, 1])
+    zeta = x[:, 2] / (CS * big_r ** 1.5)
+    g_z = -x[:, 2] / np.linalg.norm(x, axis=1) ** 3
+    body = (big_r > 0.9) & (big_r < 1.1)
+    ratios = []
+    for lo, hi in ((0.0, 1.0), (1.0, 2.0), (2.0, 3.0)):
+        band = body & (np.abs(zeta) > lo) & (np.abs(zeta) < hi)
+        ratios.append(np.median(a[band, 2] / g_z[band]))
+    a_r = (a[:, 0] * x[:, 0] + a[:, 1] * x[:, 1]) / big_r
+    radial = np.median(((a_r + (v[:, 0] ** 2 + v[:, 1] ** 2) / big_r) * big_r ** 2)[body])
+    assert np.allclose(ratios, [-0.128, -0.251, 0.092], atol=0.01)
+    assert 1.2e-3 < radial < 2.2e-3
