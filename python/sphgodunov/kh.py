@@ -18,6 +18,8 @@ import argparse
 
 import numpy as np
 
+from .runs import thermo_table
+
 RHO_1, RHO_2, V_1, V_2 = 1.0, 2.0, 0.5, -0.5
 SMOOTHING = 0.025          # L of the exponential profiles
 PRESSURE, GAMMA = 2.5, 5.0 / 3.0
@@ -100,19 +102,7 @@ def mode_amplitude(x, y, vy, volume):
 def thermo_rows(text):
     """The thermo rows of in.kh's output (those under its header Step Time Dt v_mode ...), as
     dicts of floats by column name, in order; the mode amplitude against time."""
-    rows, header = [], None
-    for line in text.splitlines():
-        words = line.split()
-        if words[:4] == ["Step", "Time", "Dt", "v_mode"]:
-            header = words
-        elif header and len(words) == len(header):
-            try:
-                rows.append(dict(zip(header, map(float, words))))
-            except ValueError:
-                header = None
-        elif header and words[:2] == ["Loop", "time"]:
-            header = None
-    return rows
+    return thermo_table(text, ("Step", "Time", "Dt", "v_mode"))
 
 
 def write_data(path, particles, atom_style="atomic"):

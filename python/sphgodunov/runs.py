@@ -36,3 +36,21 @@ def snapshot_key(path, prefix):
     """The number in a snapshot's name PREFIX<number>.dump (a time, tau, ...)."""
     name = os.path.basename(path)
     return float(name[len(prefix):-len(".dump")])
+
+
+def thermo_table(text, header_start=("Step",)):
+    """The thermo rows of a LAMMPS output (those under a header line that begins with the
+    words header_start), as dicts of floats by column name, in order."""
+    rows, header = [], None
+    for line in text.splitlines():
+        words = line.split()
+        if words and tuple(words[:len(header_start)]) == tuple(header_start):
+            header = words
+        elif header and len(words) == len(header):
+            try:
+                rows.append(dict(zip(header, map(float, words))))
+            except ValueError:
+                header = None
+        elif header and words[:2] == ["Loop", "time"]:
+            header = None
+    return rows

@@ -14,7 +14,8 @@ from sphgodunov.analytic import ring_surface_density
 from sphgodunov.disc import (column_integral, create_atoms, isothermal_column,
                              rotation_velocity_3d, vertical_alpha_disc, vertical_layers,
                              vertical_ring, write_data)
-from sphgodunov.dumps import read_dump
+from sphgodunov.ring import column_score, scale_heights, snapshots
+from sphgodunov.runs import thermo_table
 
 INPUT = os.path.join(EXAMPLES, "ring3d", "in.ring3d")
 CS = 0.05
@@ -192,3 +193,51 @@ def test_the_scheme_holds_the_column_at_t0(tmp_path):
     radial = np.median(((a_r + (v[:, 0] ** 2 + v[:, 1] ** 2) / big_r) * big_r ** 2)[body])
     assert np.allclose(ratios, [-0.128, -0.251, 0.092], atol=0.01)
     assert 1.2e-3 < radial < 2.2e-3
+
+
+def run_ring3d(tmp_path, name, nprocs=1, tauend=0.02, viscous="single-sum"):
+    """examples/ring3d on a 20000-particle ring from tau 0.016 to tauend: its snapshots, its
+    thermo rows and the particle mass"""
+    ring = vertical_ring(20000, cs=CS)
+    data = tmp_path / f"{name}.data"
+    write_data(str(data), ring, atom_style="sphere")
+    log = tmp_path / f"{name}.log"
+    result = run_lmp(["-in", INPUT, "-nocite", "-log", str(log), "-screen", "none",
+                      "-var", "data", str(data), "-var", "out", str(tmp_path / name),
+                      "-var", "viscous", viscous, "-var", "tauend", str(tauend),
+                      "-var", "tauout", "0.016", str(tauend), "-var", "every", "5"],
+                     nprocs=nprocs, cwd=os.path.dirname(INPUT))
+    assert result.returncode == 0, open(log).read()[-2000:]
+    return snapshots(str(tmp_path / name)), thermo_table(open(log).read()), ring["m"]
+
+
+def test_reduced_3d_ring_spreads_and_keeps_its_budgets(tmp_path):
+    # 20000 particles, tau 0.016 -> 0.02 (t = 0.11, 10 steps), single sum with the full stress.
+    # Measured: particles kept or accreted 20000 (none accreted); L_z + the accreted L_z up by
+    # 1.40e-4 of itself (the single sum's body force is not an exchange between pairs: 2D's
+    # 10410-particle ring gains 7.2e-4 over tau 0.016 -> 0.168, docs/disc.md; GSPH alone
+    # changes it by -6e-6 over t = 1); Sigma 0.26% rms from eq. (42) equally smoothed, the
+    # peak radius 4e-5 from it, fitted nu 3.09e-3; sqrt(<z^2>) over the isothermal column's
+    # 0.977, 0.983, 0.951 in 0.8-0.9, 0.9-1.1, 1.1-1.2 (0.935, 0.982, 0.970 at the start: the
+    # layers' sampling, test_the_ring_samples_the_column)
+    snaps, rows, m = run_ring3d(tmp_path, "np1")
+    first, last = rows[0], rows[-1]
+    assert last["Atoms"] + last["f_star[9]"] == 20000
+    lz_change = (last["v_lz"] + last["f_star[7]"]) / first["v_lz"] - 1.0
+    assert abs(lz_change - 1.40e-4) < 1e-5
+    result = column_score(snaps[0.02], m, 0.02, 3e-3)
+    assert result["sigma_rms"] < 0.004
+    assert abs(result["peak_r"] - result["peak_r_exact"]) < 5e-4
+    assert abs(result["nu_fit"] / 3.09e-3 - 1.0) < 0.01
+    assert np.allclose(scale_heights(snaps[0.016], CS), [0.935, 0.982, 0.970], atol=0.002)
+    assert np.allclose(scale_heights(snaps[0.02], CS), [0.977, 0.983, 0.951], atol=0.002)
+
+
+def test_reduced_3d_ring_is_independent_of_the_number_of_ranks(tmp_path):
+    # tau 0.016 -> 0.018 on 1 and 2 ranks: largest differences measured 1.1e-15 in x, y and
+    # v_x, v_y, 1e-16 in z, 1.6e-17 in v_z, 5e-15 relative in rho
+    serial = run_ring3d(tmp_path, "np1", tauend=0.018)[0][0.018]
+    parallel = run_ring3d(tmp_path, "np2", tauend=0.018, nprocs=2)[0][0.018]
+    for key in ("x", "y", "z", "vx", "vy", "vz"):
+        assert np.abs(serial[key] - parallel[key]).max() < 1e-14, key
+    assert np.abs(serial["d_rho"] / parallel["d_rho"] - 1.0).max() < 5e-14
