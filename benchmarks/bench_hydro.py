@@ -12,7 +12,8 @@ with our neighbour radius (3 sqrt2 dx) and with the kernel of its own examples (
 Columns: pairs per particle, us per particle per step, ns per pair (the first rank count).
 
 usage: python benchmarks/bench_hydro.py [--sizes 100 200] [--steps 50] [--ranks 1 2]
-                                        [--repeat 3] [--cases WORD ...]
+                                        [--repeat 3] [--cases WORD ...] [--dimension 2|3]
+(--dimension 3 --sizes 22 34: about 1e4 and 4e4 particles on a cubic lattice)
 Compare ratios within one run; the machine's load changes absolute numbers.
 """
 
@@ -88,10 +89,10 @@ LAMMPS_CASES = [
 ]
 
 
-def case_inputs(n, steps):
-    """The input of every case on the n x n lattice, in order: (name, text)."""
+def case_inputs(n, steps, dims=2):
+    """The input of every case on the n^dims lattice, in order: (name, text)."""
     dx = 1.0 / n
-    fields = dict(shear_lattice(n), esph=0.9 * dx * dx, dt=0.1 * dx, steps=steps)
+    fields = dict(shear_lattice(n, dims=dims), esph=0.9 * dx ** dims, dt=0.1 * dx, steps=steps)
     ours = [(name, pair, "") for name, pair in CASES.items()] + \
         [(name, pair, f"hfixed {dx}") for name, pair in FIXED_H_CASES.items()]
     texts = [(name, OURS.format(pair=pair, extra="thermo_style custom step f_sph[7]",
@@ -126,12 +127,14 @@ def main():
     parser.add_argument("--ranks", type=int, nargs="+", default=[1, 2])
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--cases", nargs="+", help="only the styles whose names contain one of these")
+    parser.add_argument("--dimension", type=int, choices=[2, 3], default=2,
+                        help="3: a cubic lattice of n^3 particles in the periodic unit cube")
     args = parser.parse_args()
     width = max(len(name) for name, _ in case_inputs(1, 0))
     print(f"{'style':{width}} {'particles':>9} {'pairs':>6} " +
           " ".join(f"{f'us/p/step {r} rank':>17}" for r in args.ranks) + f" {'ns/pair':>8}")
     for n in args.sizes:
-        texts = [(name, text) for name, text in case_inputs(n, args.steps)
+        texts = [(name, text) for name, text in case_inputs(n, args.steps, args.dimension)
                  if not args.cases or any(word in name for word in args.cases)]
         # the cells interleaved: each round runs every style once, so that the machine's drift
         # over the minutes of a size shifts every cell alike instead of the last ones

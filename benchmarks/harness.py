@@ -19,12 +19,12 @@ LONG_RUN = 20.0    # seconds: runs longer than this are timed once (their noise 
 # n x n particles at the cell centres of a periodic unit square, rho = 1, v_x = A sin(k y)
 SHEAR_LATTICE = """
 units lj
-dimension 2
+dimension {dimension}
 boundary p p p
 atom_style {atom_style}
 comm_modify vel yes
-lattice sq {density} origin 0.5 0.5 0.0
-region box block 0 1 0 1 -0.5 0.5 units box
+lattice {lattice} {density} origin 0.5 0.5 {zorigin}
+region box block 0 1 0 1 {zlo} {zhi} units box
 create_box 1 box
 create_atoms 1 box
 mass 1 {mass}
@@ -45,12 +45,16 @@ run {steps}
 """
 
 
-def shear_lattice(n, atom_style="atomic", amplitude=0.01, k="2*PI"):
-    """The fields of SHEAR_LATTICE for n x n particles, with the hub's cutoff rc and a step
-    (hub: more keywords of fix sph/godunov, none by default)."""
+def shear_lattice(n, atom_style="atomic", amplitude=0.01, k="2*PI", dims=2):
+    """The fields of SHEAR_LATTICE for n^dims particles (a square lattice in the unit square,
+    or a cubic one in the unit cube), with the hub's cutoff rc and a step (hub: more keywords
+    of fix sph/godunov, none by default)."""
     dx = 1.0 / n
-    return dict(atom_style=atom_style, density=n * n, mass=dx * dx, skin=0.3 * dx,
-                amplitude=amplitude, k=k, rc=3.0 * 2 ** 0.5 * dx * 1.02, hub="")
+    flat = dims == 2
+    return dict(atom_style=atom_style, dimension=dims, lattice="sq" if flat else "sc",
+                density=n ** dims, zorigin=0.0 if flat else 0.5, zlo=-0.5 if flat else 0.0,
+                zhi=0.5 if flat else 1.0, mass=dx ** dims, skin=0.3 * dx, amplitude=amplitude,
+                k=k, rc=3.0 * 2 ** 0.5 * dx * 1.02, hub="")
 
 
 def run_script(text, ranks=1):

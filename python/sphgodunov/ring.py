@@ -91,13 +91,14 @@ def score(snap, tau, nu, tau0=0.016):
 
 def column_density(r, m, radii, width):
     """The surface density of a vertically resolved disc at the given radii: the particles'
-    mass m smoothed in R by a Gaussian of the given width, Sigma(R) = sum_i m K(R - R_i) /
-    (2 pi R). Rings sampled by whole annuli need it: a bin narrower than the annuli' spacing
+    masses m (one value or one per particle) smoothed in R by a Gaussian of the given width,
+    Sigma(R) = sum_i m_i K(R - R_i) / (2 pi R). Rings sampled by whole annuli need it: a bin narrower than the annuli' spacing
     alternates between full and empty."""
     r = np.asarray(r)
     radii = np.asarray(radii)
     kernel = np.exp(-0.5 * ((radii[:, None] - r[None, :]) / width) ** 2)
-    return m * kernel.sum(axis=1) / (np.sqrt(2.0 * np.pi) * width * 2.0 * np.pi * radii)
+    masses = np.broadcast_to(np.asarray(m, dtype=float), r.shape)
+    return kernel @ masses / (np.sqrt(2.0 * np.pi) * width * 2.0 * np.pi * radii)
 
 
 def smoothed_ring_density(radii, tau, width, r0=1.0):

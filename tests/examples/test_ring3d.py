@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from conftest import EXAMPLES, new_lammps, per_atom, run_lmp
-from sphgodunov.analytic import ring_surface_density
+from sphgodunov.analytic import ring_radial_velocity, ring_surface_density
 from sphgodunov.disc import (column_integral, create_atoms, isothermal_column,
                              rotation_velocity_3d, vertical_alpha_disc, vertical_layers,
                              vertical_ring, write_data)
@@ -144,9 +144,11 @@ def test_data_file_and_python_interface_in_3d(tmp_path):
         instance.close()
 
 
-def ring_forces(ring, tmp_path, eta=0.8, hcap=0.05):
-    """One evaluation (run 0) of GSPH's isothermal pressure and the point mass's gravity on
-    the ring, as examples/ring3d sets them: positions, velocities, accelerations and h"""
+def ring_forces(ring, tmp_path, pair="godunov/sph isothermal 0.05\npair_coeff * *",
+                gravity=True, eta=0.8, hcap=0.05):
+    """One evaluation (run 0) of the pair style (by default GSPH's isothermal pressure) and,
+    with gravity, the point mass's, on the ring as examples/ring3d sets them: positions,
+    velocities and accelerations"""
     write_data(str(tmp_path / "ring3d.data"), ring, atom_style="sphere")
     rc = 3.0 * np.sqrt(2.0) * hcap
     lmp = new_lammps()
@@ -161,15 +163,45 @@ def ring_forces(ring, tmp_path, eta=0.8, hcap=0.05):
         neigh_modify every 1 delay 0 check yes one 20000 page 200000 &
             collection/interval 6 {0.25 * rc} {0.32 * rc} {0.4 * rc} {0.6 * rc} {rc} {2 * rc}
         fix sph all sph/godunov cutoff {rc} eta {eta} hcap yes lists support
-        pair_style godunov/sph isothermal {CS}
-        pair_coeff * *
-        fix star all sph/godunov/gravity 1.0 0 0 0 accrete 0.2
+        pair_style {pair}
+        {'fix star all sph/godunov/gravity 1.0 0 0 0 accrete 0.2' if gravity else ''}
         run 0
     """)
-    x, v = per_atom(lmp, "x"), per_atom(lmp, "v")
-    a, h = per_atom(lmp, "f") / ring["m"], per_atom(lmp, "d_h")
+    x, v, a = per_atom(lmp, "x"), per_atom(lmp, "v"), per_atom(lmp, "f") / ring["m"]
     lmp.close()
-    return x, v, a, h
+    return x, v, a
+
+
+@pytest.mark.parametrize("stress, expected", [("double-sum", (1.007, 0.945)),
+                                               ("single-sum stress full", (0.789, 0.863)),
+                                               ("single-sum stress laplacian", (0.0, 0.0))])
+def test_the_viscous_stress_lifts_a_spreading_column(tmp_path, stress, expected):
+    # Eq. (10)'s stress has the trace term -(2/3) rho nu div v in sigma_zz; where the ring spreads
+    # (div v > 0: v_r of eq. 43 with v independent of z) its z-derivative is a vertical force
+    # per mass (2/3) nu div v z/H^2 (d ln rho/dz = -z/H^2), the only one: every other stress
+    # component with z vanishes. At tau = 0.016 and nu = 3e-3 it is 0.87-0.91 of gravity's
+    # Omega^2 z (docs/disc.md, "The viscous ring in 3D"). One evaluation of the viscosity alone
+    # on the 20000-particle ring, median a_z over that force at 0.3 < |z|/H < 1 in
+    # 0.95 < R < 1.0 and 1.0 < R < 1.05, measured: double sum 1.007, 0.945; single sum with the
+    # full stress 0.789, 0.863 (0.955, 0.953 at 100000 particles: it converges); Morris' form
+    # (stress laplacian) exactly 0, as its pair force is along v_i - v_j, which has no z
+    nu = 3e-3
+    ring = vertical_ring(20000, nu=nu, cs=CS)
+    x, _, a = ring_forces(ring, tmp_path, pair=f"sph/viscous/{stress}\npair_coeff * * {nu}",
+                          gravity=False)
+    big_r = np.hypot(x[:, 0], x[:, 1])
+    dr = 1e-5
+    flux = lambda radius: radius * ring_radial_velocity(radius, 0.016, nu)
+    divergence = (flux(big_r + dr) - flux(big_r - dr)) / (2.0 * dr) / big_r
+    scale = CS * big_r ** 1.5
+    predicted = (2.0 / 3.0) * nu * divergence * x[:, 2] / scale ** 2
+    near = (np.abs(x[:, 2]) > 0.3 * scale) & (np.abs(x[:, 2]) < scale)
+    for (lo, hi), value in zip(((0.95, 1.0), (1.0, 1.05)), expected):
+        band = near & (big_r > lo) & (big_r < hi)
+        if value == 0.0:
+            assert np.all(a[band, 2] == 0.0)
+        else:
+            assert abs(np.median(a[band, 2] / predicted[band]) - value) < 0.01
 
 
 def test_the_scheme_holds_the_column_at_t0(tmp_path):
@@ -180,7 +212,7 @@ def test_the_scheme_holds_the_column_at_t0(tmp_path):
     # column broadened by h, docs/disc.md), and the radial residual a_R + v_phi^2/R, measured
     # median 1.7e-3 of GM/R^2 (rotation set on the analytic pressure correction)
     ring = vertical_ring(20000, cs=CS)
-    x, v, a, _ = ring_forces(ring, tmp_path)
+    x, v, a = ring_forces(ring, tmp_path)
     big_r = np.hypot(x[:, 0], x[:, 1])
     zeta = x[:, 2] / (CS * big_r ** 1.5)
     g_z = -x[:, 2] / np.linalg.norm(x, axis=1) ** 3
@@ -204,7 +236,7 @@ def run_ring3d(tmp_path, name, nprocs=1, tauend=0.02, viscous="single-sum"):
     log = tmp_path / f"{name}.log"
     result = run_lmp(["-in", INPUT, "-nocite", "-log", str(log), "-screen", "none",
                       "-var", "data", str(data), "-var", "out", str(tmp_path / name),
-                      "-var", "viscous", viscous, "-var", "tauend", str(tauend),
+                      "-var", "viscous", viscous, "-var", "nu", "3e-3", "-var", "tauend", str(tauend),
                       "-var", "tauout", "0.016", str(tauend), "-var", "every", "5"],
                      nprocs=nprocs, cwd=os.path.dirname(INPUT))
     assert result.returncode == 0, open(log).read()[-2000:]
