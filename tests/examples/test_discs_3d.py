@@ -10,12 +10,14 @@ import numpy as np
 import pytest
 
 from conftest import EXAMPLES, new_lammps, per_atom, run_lmp
-from sphgodunov.analytic import ring_radial_velocity, ring_surface_density
+from sphgodunov.analytic import (alpha_viscosity, ring_radial_velocity, ring_surface_density,
+                                 tapered_steady_disc_surface_density)
 from sphgodunov.disc import (column_integral, create_atoms, isothermal_column,
                              rotation_velocity_3d, vertical_alpha_disc, vertical_layers,
                              vertical_ring, write_data)
 from sphgodunov.ring import column_score, scale_heights, snapshots
 from sphgodunov.runs import thermo_table
+from sphgodunov.thin_disc import azimuthal_acceleration
 
 INPUT = os.path.join(EXAMPLES, "ring3d", "in.ring3d")
 CS = 0.05
@@ -145,10 +147,10 @@ def test_data_file_and_python_interface_in_3d(tmp_path):
 
 
 def ring_forces(ring, tmp_path, pair="godunov/sph isothermal 0.05\npair_coeff * *",
-                gravity=True, eta=0.8, hcap=0.05):
+                gravity=True, eta=0.8, hcap=0.05, commands=""):
     """One evaluation (run 0) of the pair style (by default GSPH's isothermal pressure) and,
     with gravity, the point mass's, on the ring as examples/ring3d sets them: positions,
-    velocities and accelerations"""
+    velocities and accelerations (more input commands before the pair style: commands)"""
     write_data(str(tmp_path / "ring3d.data"), ring, atom_style="sphere")
     rc = 3.0 * np.sqrt(2.0) * hcap
     lmp = new_lammps()
@@ -163,6 +165,7 @@ def ring_forces(ring, tmp_path, pair="godunov/sph isothermal 0.05\npair_coeff * 
         neigh_modify every 1 delay 0 check yes one 20000 page 200000 &
             collection/interval 6 {0.25 * rc} {0.32 * rc} {0.4 * rc} {0.6 * rc} {rc} {2 * rc}
         fix sph all sph/godunov cutoff {rc} eta {eta} hcap yes lists support
+        {commands}
         pair_style {pair}
         {'fix star all sph/godunov/gravity 1.0 0 0 0 accrete 0.2' if gravity else ''}
         run 0
@@ -273,3 +276,31 @@ def test_reduced_3d_ring_is_independent_of_the_number_of_ranks(tmp_path):
     for key in ("x", "y", "z", "vx", "vy", "vz"):
         assert np.abs(serial[key] - parallel[key]).max() < 1e-14, key
     assert np.abs(serial["d_rho"] / parallel["d_rho"] - 1.0).max() < 5e-14
+
+
+@pytest.mark.parametrize("style, expected", [
+    ("double-sum", (0.973, 0.939, 0.895, 0.747)),
+    ("single-sum stress full", (0.431, 0.380, 0.369, 0.341))])
+def test_the_3d_alpha_disc_torque_needs_the_column_resolved(tmp_path, style, expected):
+    # One evaluation of the viscosity alone with nu = alpha c_s^2 R^3/2 per atom (the
+    # example's variable, R cylindrical) on the 20000-particle 3D alpha disc: the mean a_phi in
+    # radial bands against the thin disc's dG/dr / (2 pi R^2 Sigma) of the same Sigma, which
+    # the vertically integrated 3D torque equals (nu does not vary with z). Measured in 0.3-0.5,
+    # 0.5-0.7, 0.7-0.9, 0.9-1.2: double sum 0.973, 0.939, 0.895, 0.747 (0.886, 0.850, 0.943,
+    # 0.940 at 100000), single sum with the full stress 0.431, 0.380, 0.369, 0.341 (0.603, 0.559,
+    # 0.545, 0.515 at 100000), where 2D gives 0.98-1.03 (test_alpha_disc.py): the column holds
+    # 2 to 3 spacings per H here, and the steady disc's torque is a small remainder of terms
+    # that each carry the error of the vertical resolution (docs/disc.md, "Discs in 3D")
+    disc = vertical_alpha_disc(20000)
+    x, _, a = ring_forces(disc, tmp_path, gravity=False, hcap=0.08,
+                          commands="variable nu atom 0.1*0.1^2*(x*x+y*y)^0.75",
+                          pair=f"sph/viscous/{style} nu v_nu\npair_coeff * * 0.0")
+    big_r = np.hypot(x[:, 0], x[:, 1])
+    a_phi = (x[:, 0] * a[:, 1] - x[:, 1] * a[:, 0]) / big_r
+    sigma = lambda radius: tapered_steady_disc_surface_density(radius, disc["mdot"], 0.1, 0.1,
+                                                               0.2, 2.0)
+    exact = azimuthal_acceleration(big_r, sigma, lambda radius: alpha_viscosity(radius, 0.1,
+                                                                                 0.1))
+    ratios = [a_phi[(big_r >= lo) & (big_r < hi)].mean() / exact[(big_r >= lo) & (big_r < hi)].mean()
+              for lo, hi in ((0.3, 0.5), (0.5, 0.7), (0.7, 0.9), (0.9, 1.2))]
+    assert np.allclose(ratios, expected, atol=0.005)
