@@ -5,6 +5,8 @@ interface in 3D, the scheme's hydrostatic balance at t = 0, and a reduced run of
 examples/ring3d on 1 and 2 ranks (budgets and vertical structure)."""
 
 import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -266,6 +268,15 @@ def test_reduced_3d_ring_spreads_and_keeps_its_budgets(tmp_path):
     assert abs(result["nu_fit"] / 3.09e-3 - 1.0) < 0.01
     assert np.allclose(scale_heights(snaps[0.016], CS), [0.935, 0.982, 0.970], atol=0.002)
     assert np.allclose(scale_heights(snaps[0.02], CS), [0.977, 0.983, 0.951], atol=0.002)
+    # the figure script reads the same run and prints its numbers, one row per snapshot
+    pytest.importorskip("matplotlib")
+    plot = subprocess.run([sys.executable, os.path.join(os.path.dirname(INPUT), "plot_ring3d.py"),
+                           "--out", str(tmp_path / "np1"), "--png", str(tmp_path / "ring3d.png")],
+                          capture_output=True, text=True)
+    assert plot.returncode == 0, plot.stderr
+    rows = [line.split() for line in plot.stdout.splitlines() if line[:5] in ("0.016", "0.020")]
+    assert len(rows) == 2 and abs(float(rows[1][8]) / 3.09e-3 - 1.0) < 0.01
+    assert os.path.getsize(tmp_path / "ring3d.png") > 10000
 
 
 def test_reduced_3d_ring_is_independent_of_the_number_of_ranks(tmp_path):
