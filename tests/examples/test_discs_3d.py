@@ -241,7 +241,8 @@ def run_ring3d(tmp_path, name, nprocs=1, tauend=0.02, viscous="single-sum"):
     log = tmp_path / f"{name}.log"
     result = run_lmp(["-in", INPUT, "-nocite", "-log", str(log), "-screen", "none",
                       "-var", "data", str(data), "-var", "out", str(tmp_path / name),
-                      "-var", "viscous", viscous, "-var", "nu", "3e-3", "-var", "tauend", str(tauend),
+                      "-var", "viscous", viscous, "-var", "nu", "3e-3", "-var", "hcap", "0.05",
+                      "-var", "tauend", str(tauend),
                       "-var", "tauout", "0.016", str(tauend), "-var", "every", "5"],
                      nprocs=nprocs, cwd=os.path.dirname(INPUT))
     assert result.returncode == 0, open(log).read()[-2000:]
