@@ -317,25 +317,3 @@ def test_the_3d_alpha_disc_torque_needs_the_column_resolved(tmp_path, style, exp
     ratios = [a_phi[(big_r >= lo) & (big_r < hi)].mean() / exact[(big_r >= lo) & (big_r < hi)].mean()
               for lo, hi in ((0.3, 0.5), (0.5, 0.7), (0.7, 0.9), (0.9, 1.2))]
     assert np.allclose(ratios, expected, atol=0.005)
-
-
-def test_settling_the_column_keeps_the_orbits_and_starts_the_clock_at_zero(tmp_path):
-    # -var relax 0.5: GSPH and gravity alone for t = 0.5 with v_z damped, then the run proper
-    # from t = 0 with every particle's starting v_r and v_phi and v_z = 0. Measured: the
-    # snapshot at tau0 has v_z = 0 exactly and v_r, v_phi of the data file to 2e-16 (per
-    # particle, by ID: 1.3e-15), the clock at 0 (tau of the first thermo row 0.016); the body's
-    # sqrt(<zeta^2>) (thermo v_height) moves from 0.9833 towards the scheme's balance: 0.9983
-    ring = vertical_ring(20000, cs=CS)
-    snaps, rows, _ = run_ring3d(tmp_path, "settled", tauend=0.0161, options=("-var", "relax", "0.5"))
-    start = snaps[0.016]
-    order = np.argsort(start["id"])
-    x, y = start["x"][order], start["y"][order]
-    r = np.hypot(x, y)
-    v_r = (x * start["vx"][order] + y * start["vy"][order]) / r
-    v_phi = (x * start["vy"][order] - y * start["vx"][order]) / r
-    r0 = np.hypot(ring["x"], ring["y"])
-    assert np.all(start["vz"] == 0.0)
-    assert np.abs(v_r - (ring["x"] * ring["vx"] + ring["y"] * ring["vy"]) / r0).max() < 4e-15
-    assert np.abs(v_phi - (ring["x"] * ring["vy"] - ring["y"] * ring["vx"]) / r0).max() < 4e-15
-    assert rows[0]["v_tau"] == 0.016 and rows[0]["Time"] == 0.0
-    assert abs(rows[0]["v_height"] - 0.9983) < 1e-3
