@@ -61,7 +61,8 @@ def main():
         left.plot(radii, smoothed_ring_density(radii, tau, WIDTH), "--", color=colour, lw=0.9)
         if tau in full:
             r_full, sigma_full = full[tau]
-            left.plot(r_full, sigma_full, ":", color=colour, lw=0.9)
+            inside = (r_full > 0.4) & (r_full < 1.8)    # the tails' annuli may drift far out
+            left.plot(r_full[inside], sigma_full[inside], ":", color=colour, lw=0.9)
         edges = np.linspace(0.6, 1.5, 37)
         index = np.digitize(snap["r"], edges) - 1
         centres, ratio = [], []
