@@ -17,7 +17,7 @@ from sphgodunov.analytic import (alpha_viscosity, ring_radial_velocity, ring_sur
 from sphgodunov.disc import (column_integral, create_atoms, isothermal_column,
                              rotation_velocity_3d, vertical_alpha_disc, vertical_layers,
                              vertical_ring, write_data)
-from sphgodunov.ring import column_score, scale_heights, snapshots
+from sphgodunov.ring import column_density, column_score, median_torque, scale_heights, snapshots
 from sphgodunov.runs import thermo_table
 from sphgodunov.thin_disc import azimuthal_acceleration
 
@@ -317,3 +317,28 @@ def test_the_3d_alpha_disc_torque_needs_the_column_resolved(tmp_path, style, exp
     ratios = [a_phi[(big_r >= lo) & (big_r < hi)].mean() / exact[(big_r >= lo) & (big_r < hi)].mean()
               for lo, hi in ((0.3, 0.5), (0.5, 0.7), (0.7, 0.9), (0.9, 1.2))]
     assert np.allclose(ratios, expected, atol=0.005)
+
+
+def test_gsph_numerical_viscosity_in_the_3d_ring(tmp_path):
+    # GSPH alone (viscous none) on the ring of nu = 5e-4 (its v_r), tau 0.016 -> 0.0185 at
+    # that clock (t = 0.42, 20000 particles): the torque across the Lagrangian median
+    # (sphgodunov.ring.median_torque) as a viscosity G / (3 pi Sigma sqrt(GM r)), Sigma the
+    # column density there. Measured 8.63e-5 (1.05e-4 over t = 2.3): a sixth to a fifth of
+    # nu = 5e-4 at c_s = 0.05 with 2.4 layers per H (docs/disc.md)
+    nu = 5e-4
+    ring = vertical_ring(20000, nu=nu, cs=CS)
+    data = tmp_path / "control.data"
+    write_data(str(data), ring, atom_style="sphere")
+    log = tmp_path / "control.log"
+    result = run_lmp(["-in", INPUT, "-nocite", "-log", str(log), "-screen", "none",
+                      "-var", "data", str(data), "-var", "out", str(tmp_path / "control"),
+                      "-var", "viscous", "none", "-var", "nu", str(nu), "-var", "hcap", "0.05",
+                      "-var", "tauend", "0.0185", "-var", "tauout", "0.016", "0.0185"],
+                     cwd=os.path.dirname(INPUT))
+    assert result.returncode == 0, open(log).read()[-2000:]
+    snaps = snapshots(str(tmp_path / "control"))
+    torque = median_torque(snaps, ring["m"], nu)
+    sigma = np.mean([column_density(snap["r"], ring["m"], [torque["r_median"]], 0.02)[0]
+                     for snap in snaps.values()])
+    nu_numerical = torque["torque"] / (3.0 * np.pi * sigma * np.sqrt(torque["r_median"]))
+    assert abs(nu_numerical / 8.63e-5 - 1.0) < 0.02
