@@ -101,14 +101,20 @@ def column_density(r, m, radii, width):
     return kernel @ masses / (np.sqrt(2.0 * np.pi) * width * 2.0 * np.pi * radii)
 
 
+def smoothed_surface_density(radii, r, sigma, width):
+    """A surface density Sigma(r) given on an even grid r, smoothed in R as column_density
+    smooths the particles (the mass of each annulus, 2 pi r Sigma dr, spread by the same
+    Gaussian): the reference a vertically resolved disc's Sigma is measured against."""
+    r = np.asarray(r)
+    mass = 2.0 * np.pi * r * np.asarray(sigma) * (r[1] - r[0])
+    return column_density(r, mass, radii, width)
+
+
 def smoothed_ring_density(radii, tau, width, r0=1.0):
     """Eq. (42) smoothed in R as column_density smooths the particles: the reference that
     the 3D ring's Sigma is measured against."""
     fine = np.linspace(1e-3, 3.0, 6001)
-    mass = 2.0 * np.pi * fine * ring_surface_density(fine, tau, r0=r0) * (fine[1] - fine[0])
-    kernel = np.exp(-0.5 * ((np.asarray(radii)[:, None] - fine[None, :]) / width) ** 2)
-    return (kernel * mass).sum(axis=1) / (np.sqrt(2.0 * np.pi) * width * 2.0 * np.pi
-                                          * np.asarray(radii))
+    return smoothed_surface_density(radii, fine, ring_surface_density(fine, tau, r0=r0), width)
 
 
 def column_score(snap, m, tau, nu, tau0=0.016, width=0.02):

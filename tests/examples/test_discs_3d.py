@@ -1,8 +1,8 @@
 # Copyright (2026) the SPH-GODUNOV developers. GPL-2.0-or-later: see LICENSE.
 """Vertically resolved discs (docs/disc.md, "Discs in 3D"): the isothermal column and its
 sampling by equal-mass rings, the rotation on cylinders, the data file and the Python
-interface in 3D, the scheme's hydrostatic balance at t = 0, and a reduced run of
-examples/ring3d on 1 and 2 ranks (budgets and vertical structure)."""
+interface in 3D, the scheme's hydrostatic balance at t = 0, and reduced runs of examples/ring3d
+and of examples/alpha_disc in 3D on 1 and 2 ranks (budgets and vertical structure)."""
 
 import os
 import subprocess
@@ -19,9 +19,11 @@ from sphgodunov.disc import (column_integral, create_atoms, isothermal_column,
                              vertical_ring, write_data)
 from sphgodunov.ring import column_density, column_score, median_torque, scale_heights, snapshots
 from sphgodunov.runs import thermo_table
+from sphgodunov.steady_disc import snapshots as disc_snapshots
 from sphgodunov.thin_disc import azimuthal_acceleration
 
 INPUT = os.path.join(EXAMPLES, "ring3d", "in.ring3d")
+ALPHA_INPUT = os.path.join(EXAMPLES, "alpha_disc", "in.alpha_disc")
 CS = 0.05
 
 
@@ -335,3 +337,52 @@ def test_gsph_numerical_viscosity_in_the_3d_ring(tmp_path):
                      for snap in snaps.values()])
     nu_numerical = torque["torque"] / (3.0 * np.pi * sigma * np.sqrt(torque["r_median"]))
     assert abs(nu_numerical / 8.63e-5 - 1.0) < 0.02
+
+
+def run_alpha_disc3d(tmp_path, name, nprocs=1, tend=0.3, options=()):
+    """examples/alpha_disc in 3D on the 20000-particle disc to tend (more -var pairs in
+    options): its snapshots at 0 and tend, the disc and the run's folder"""
+    disc = vertical_alpha_disc(20000)
+    data = tmp_path / f"{name}.data"
+    write_data(str(data), disc, atom_style="sphere")
+    log, out = tmp_path / f"{name}.log", tmp_path / name
+    result = run_lmp(["-in", ALPHA_INPUT, "-nocite", "-log", str(log), "-screen", "none",
+                      "-var", "dimension", "3", "-var", "eta", "0.8", "-var", "hcap", "0.06",
+                      "-var", "data", str(data), "-var", "out", str(out),
+                      "-var", "tend", str(tend), "-var", "dtout", str(tend), *options],
+                     nprocs=nprocs, cwd=os.path.dirname(ALPHA_INPUT))
+    assert result.returncode == 0, open(log).read()[-2000:]
+    return disc_snapshots(str(out)), disc, out
+
+
+def test_reduced_3d_alpha_disc_holds_the_steady_disc_on_1_and_2_ranks(tmp_path):
+    # examples/alpha_disc in 3D (GSPH + double sum, the balanced start) on 20000 particles to
+    # t = 0.15 (12 steps, a quarter orbit at the inner edge). Measured: the 1- and 2-rank runs
+    # agree to 1.1e-15 in x, y, 1.1e-16 in z, 1.8e-15 in v_x, v_y, 8e-17 in v_z and 6e-15
+    # relative in rho; no particle accreted yet; Sigma (the masses smoothed in R) within
+    # 1.11e-4 rms of the thin-disc equation at t = 0 and 2.52e-4 at 0.15 in 0.4 < R < 1.2;
+    # sqrt(<z^2>) over the isothermal column's 0.929, 0.963, 0.978 at the start (the layers'
+    # sampling) and 0.930, 0.966, 0.979 at 0.15 in 0.4-0.6, 0.6-0.9, 0.9-1.2
+    serial_snaps, _, serial_out = run_alpha_disc3d(tmp_path, "np1", tend=0.15)
+    parallel = run_alpha_disc3d(tmp_path, "np2", nprocs=2, tend=0.15)[0][0.15]
+    serial = serial_snaps[0.15]
+    assert len(serial["x"]) == len(parallel["x"]) == 20000
+    for key in ("x", "y", "z", "vx", "vy", "vz"):
+        assert np.abs(serial[key] - parallel[key]).max() < 1e-14, key
+    assert np.abs(serial["d_rho"] / parallel["d_rho"] - 1.0).max() < 5e-14
+    heights = [0.4, 0.6, 0.9, 1.2]
+    bands = tuple(zip(heights[:-1], heights[1:]))
+    assert np.allclose(scale_heights(serial_snaps[0.0], 0.1, bands), [0.929, 0.963, 0.978],
+                       atol=0.002)
+    assert np.allclose(scale_heights(serial, 0.1, bands), [0.930, 0.966, 0.979], atol=0.002)
+    # the figure script reads the run, measures Sigma against the thin-disc equation
+    pytest.importorskip("matplotlib")
+    plot = subprocess.run([sys.executable, os.path.join(os.path.dirname(ALPHA_INPUT),
+                                                        "plot_alpha_disc.py"),
+                           "--out", str(serial_out), "--png", str(tmp_path / "alpha_disc.png")],
+                          capture_output=True, text=True)
+    assert plot.returncode == 0, plot.stderr
+    rows = {line.split()[0]: line.split() for line in plot.stdout.splitlines()
+            if line[:5] in (" 0.00", " 0.15")}
+    assert float(rows["0.00"][1]) < 1.3e-4 and float(rows["0.15"][1]) < 3e-4
+    assert "0 particles" in plot.stdout and os.path.getsize(tmp_path / "alpha_disc.png") > 10000
